@@ -1,0 +1,1 @@
+"""Benchmarks, run by `make bench`: ratios against peers measured in one process, never timed tests."""

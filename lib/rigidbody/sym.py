@@ -1,0 +1,95 @@
+"""Symbolic twins of the numeric operations, on sympy matrices, for the chapters' derivations.
+
+Book equations: eq-skew ([x] y = x × y), eq-unit-cube ([w]^3 = -[w] when |w| = 1).
+"""
+
+import sympy as sp
+
+
+def vector(name, real=True):
+    """A 3x1 sympy column of symbols name1, name2, name3.
+
+    >>> vector("w")
+    Matrix([
+    [w1],
+    [w2],
+    [w3]])
+    """
+    return sp.Matrix(sp.symbols(f"{name}1:4", real=real))
+
+
+def skew(w):
+    """The skew-symmetric matrix [w] of a 3-vector of sympy expressions (book eq. eq-skew).
+
+    >>> skew(vector("w"))
+    Matrix([
+    [  0, -w3,  w2],
+    [ w3,   0, -w1],
+    [-w2,  w1,   0]])
+    """
+    w = sp.Matrix(w)
+    if w.shape not in ((3, 1), (1, 3)):
+        raise ValueError(f"w must have 3 entries; got shape {w.shape}")
+    x, y, z = w
+    return sp.Matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+
+
+def vee(W):
+    """The vector w with [w] = W, from the skew part of a 3x3 sympy matrix.
+
+    >>> vee(skew(vector("w"))).T
+    Matrix([[w1, w2, w3]])
+    """
+    W = sp.Matrix(W)
+    if W.shape != (3, 3):
+        raise ValueError(f"W must be 3x3; got shape {W.shape}")
+    return sp.Matrix([W[2, 1] - W[1, 2], W[0, 2] - W[2, 0], W[1, 0] - W[0, 1]]) / 2
+
+
+def reduce_unit(expr, w):
+    """Reduce a polynomial expression (or matrix) in w1, w2, w3 modulo w1^2 + w2^2 + w3^2 - 1.
+
+    Uses polynomial division (sympy.reduced), so w3^4 and higher powers are handled too;
+    other symbols (theta, sin(theta), ...) are treated as coefficients.
+
+    >>> w = vector("w")
+    >>> reduce_unit(w[0]**2 + w[1]**2 + w[2]**2, w)
+    1
+    >>> sp.expand(reduce_unit(w[2]**4, w))
+    w1**4 + 2*w1**2*w2**2 - 2*w1**2 + w2**4 - 2*w2**2 + 1
+    """
+    gens = tuple(sp.Matrix(w))
+    constraint = sum(g**2 for g in gens) - 1
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(lambda e: reduce_unit(e, gens))
+    expanded = sp.expand(expr)
+    if expanded == 0:
+        return sp.Integer(0)
+    _, remainder = sp.reduced(expanded, [constraint], *reversed(gens))
+    return remainder
+
+
+def rotation_zyx(alpha, beta, gamma):
+    """A general rotation Rot(z, alpha) Rot(y, beta) Rot(x, gamma): every R in SO(3) has this form.
+
+    >>> sp.simplify(rotation_zyx(*sp.symbols("a b c")).det())
+    1
+    """
+    ca, sa, cb, sb, cg, sg = sp.cos(alpha), sp.sin(alpha), sp.cos(beta), sp.sin(beta), sp.cos(gamma), sp.sin(gamma)
+    Rz = sp.Matrix([[ca, -sa, 0], [sa, ca, 0], [0, 0, 1]])
+    Ry = sp.Matrix([[cb, 0, sb], [0, 1, 0], [-sb, 0, cb]])
+    Rx = sp.Matrix([[1, 0, 0], [0, cg, -sg], [0, sg, cg]])
+    return Rz * Ry * Rx
+
+
+def rodrigues(omega_hat, theta):
+    """I + sin(theta) [w] + (1 - cos(theta)) [w]^2, symbolically (book eq. eq-rodrigues).
+
+    >>> rodrigues(sp.Matrix([0, 0, 1]), sp.pi / 2)
+    Matrix([
+    [0, -1, 0],
+    [1,  0, 0],
+    [0,  0, 1]])
+    """
+    K = skew(omega_hat)
+    return sp.eye(3) + sp.sin(theta) * K + (1 - sp.cos(theta)) * K * K
