@@ -2,10 +2,18 @@
 format: jb-book
 root: intro
 parts:
+  - caption: Front matter
+    chapters:
+      - file: notation
   - caption: Chapters
     numbered: true
     chapters:
       - file: chapters/01-rigid-bodies
+      - file: chapters/02-angular-velocity
+      - file: chapters/03-matrix-exponential
+      - file: chapters/04-exponential-coordinates
+      - file: chapters/05-summary
   - caption: Back matter
     chapters:
+      - file: running-exercises
       - file: bibliography
