@@ -1,6 +1,7 @@
 """Symbolic twins of the numeric operations, on sympy matrices, for the chapters' derivations.
 
-Book equations: eq-skew ([x] y = x × y), eq-unit-cube ([w]^3 = -[w] when |w| = 1).
+Book equations: eq-skew ([x] y = x × y), eq-unit-cube ([w]^3 = -[w] when |w| = 1),
+eq-expm-series (the truncated series), eq-rodrigues.
 """
 
 import sympy as sp
@@ -93,3 +94,30 @@ def rodrigues(omega_hat, theta):
     """
     K = skew(omega_hat)
     return sp.eye(3) + sp.sin(theta) * K + (1 - sp.cos(theta)) * K * K
+
+
+def expm_series(A, n_terms, t=1):
+    """The truncated series I + At + (At)^2/2! + ... + (At)^(n-1)/(n-1)!, symbolically (book eq. eq-expm-series).
+
+    The symbolic twin of :func:`rigidbody.expm_series`; ``n_terms`` counts the terms kept, and the
+    entries are expanded polynomials in the entries of A and in t.
+
+    >>> a, t = sp.symbols("a t")
+    >>> expm_series(sp.Matrix([[a]]), 3, t)
+    Matrix([[a**2*t**2/2 + a*t + 1]])
+    >>> expm_series(sp.Matrix([[0, 1], [0, 0]]), 0)
+    Traceback (most recent call last):
+    ...
+    ValueError: n_terms must be a whole number >= 1; got 0
+    """
+    A = sp.Matrix(A)
+    if not A.is_square:
+        raise ValueError(f"A must be square; got shape {A.shape}")
+    if isinstance(n_terms, bool) or not isinstance(n_terms, int) or n_terms < 1:
+        raise ValueError(f"n_terms must be a whole number >= 1; got {n_terms!r}")
+    term = sp.eye(A.rows)
+    total = term
+    for k in range(1, n_terms):
+        term = (term * A * t / k).applyfunc(sp.expand)
+        total = total + term
+    return total
