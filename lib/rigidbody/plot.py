@@ -1,7 +1,9 @@
-"""matplotlib helpers for the chapters' figures: frames, vectors and the paths of rotating points.
+"""matplotlib helpers for the chapters' figures: frames, vectors, the paths of rotating points, animations.
 
 Each function draws on a given 3D Axes and returns what it drew, so chapters stay short.
 """
+
+import re
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -94,3 +96,29 @@ def draw_rotation_path(ax, axis, p0, theta_max=2 * np.pi, n_points=120, color="t
     path = rotation_path(axis, p0, theta_max, n_points)
     (line,) = ax.plot(path[:, 0], path[:, 1], path[:, 2], color=color, **style)
     return line
+
+
+def animation_html(animation, name):
+    """The animation as self-contained HTML that plays without a kernel (matplotlib's ``to_jshtml``).
+
+    matplotlib names the player's elements with a random id; here it becomes ``name`` (letters,
+    digits, underscores), so the same animation always gives the same page.
+
+    >>> from matplotlib.animation import FuncAnimation
+    >>> fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
+    >>> anim = FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=2)
+    >>> html = animation_html(anim, "demo")
+    >>> "animdemo" in html, html == animation_html(anim, "demo")
+    (True, True)
+    >>> plt.close(fig)
+    >>> animation_html(anim, "not valid")
+    Traceback (most recent call last):
+    ...
+    ValueError: name must be letters, digits or underscores; got 'not valid'
+    """
+    if not re.fullmatch(r"[A-Za-z0-9_]+", str(name)):
+        raise ValueError(f"name must be letters, digits or underscores; got {name!r}")
+    html = animation.to_jshtml(default_mode="loop")
+    for random_id in set(re.findall(r"_anim_img([0-9a-f]{32})", html)):
+        html = html.replace(random_id, name)
+    return html
