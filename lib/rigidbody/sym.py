@@ -121,3 +121,19 @@ def expm_series(A, n_terms, t=1):
         term = (term * A * t / k).applyfunc(sp.expand)
         total = total + term
     return total
+
+
+def simplify_entries(M):
+    """Each entry expanded and then trigsimp'ed: a cheap simplification for trigonometric matrices.
+
+    Much faster than ``sympy.simplify`` on the matrices of rotations and their derivatives.
+
+    >>> a = sp.symbols("a")
+    >>> R = rotation_zyx(a, 0, 0)
+    >>> simplify_entries(R.T * R)
+    Matrix([
+    [1, 0, 0],
+    [0, 1, 0],
+    [0, 0, 1]])
+    """
+    return sp.Matrix(M).applyfunc(lambda entry: sp.trigsimp(sp.expand(entry)))
