@@ -4,8 +4,13 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 BIN := $(VENV)/bin
 INSTALLED := $(VENV)/.installed
+# MathJax 3, served from the built book (html_extra_path in _config.yml): _mathjax/mathjax/es5/
+MATHJAX := _mathjax/mathjax/es5/tex-chtml.js
+# Debian's Chromium and its driver, for the browser tests (tests/browser/)
+CHROMIUM := /usr/bin/chromium /usr/bin/chromedriver
+SUDO := $(shell test "$$(id -u)" -eq 0 || echo sudo)
 
-.PHONY: setup book test bench exercises clean
+.PHONY: setup mathjax browser book test bench exercises clean
 
 setup: $(INSTALLED)
 
@@ -15,18 +20,31 @@ $(INSTALLED): requirements.txt constraints.txt lib/pyproject.toml
 	$(BIN)/python -m pip install --quiet -r requirements.txt
 	touch $@
 
-book: setup
+mathjax: $(MATHJAX)
+
+$(MATHJAX): $(INSTALLED)
+	rm -rf _mathjax
+	mkdir -p _mathjax/mathjax
+	cp -r "$$($(BIN)/python -c 'import mathjax, pathlib; print(pathlib.Path(mathjax.__file__).parent / "static/mathjax/es5")')" _mathjax/mathjax/es5
+	test -f $@ && touch $@
+
+browser:
+	@test -x /usr/bin/chromium -a -x /usr/bin/chromedriver || { \
+	  $(SUDO) apt-get update && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q chromium chromium-driver fonts-dejavu-core; }
+
+book: setup mathjax
 	$(BIN)/jupyter-book build . -W -n --keep-going
 	@echo "Book built: open $(CURDIR)/_build/html/index.html"
 
-test: book
+test: book browser
 	$(BIN)/python -m pytest
 
-bench: setup
+bench: setup mathjax
 	$(BIN)/python -m bench
 
 exercises: setup
 	$(BIN)/python -m grading generate
 
 clean:
-	rm -rf _build
+	rm -rf _build _mathjax

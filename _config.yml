@@ -4,7 +4,7 @@ author: The Rotations Book authors
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, "**/.ipynb_checkpoints", README.md, exercises, solutions, tests, lib, bench]
+exclude_patterns: [_build, .venv, "**/.ipynb_checkpoints", README.md, exercises, solutions, tests, lib, bench, _mathjax, _ext, artifacts]
 
 execute:
   execute_notebooks: cache
@@ -37,11 +37,30 @@ launch_buttons:
   thebe: false
 
 sphinx:
-  extra_extensions:
-    - sphinx_proof
-    - sphinx_exercise
-    - sphinx_togglebutton
+  # _ext/notebook_download.py: the ".ipynb" entry in each chapter's download menu
+  local_extensions:
+    notebook_download: _ext
   config:
+    # The whole list (this key replaces Jupyter Book's default one): the default extensions
+    # less sphinx_thebe, which points every page at a CDN, plus the book's own.
+    extensions:
+      - sphinx_togglebutton
+      - sphinx_copybutton
+      - myst_nb
+      - jupyter_book
+      - sphinx_comments
+      - sphinx_external_toc
+      - sphinx_design
+      - sphinx_book_theme
+      - sphinx_proof
+      - sphinx_exercise
+      - sphinxcontrib.bibtex
+      - notebook_download
+    # Offline math: MathJax 3 from the built book. `make book` copies it into _mathjax/ (from the
+    # django-static-mathjax package), which Sphinx copies to the root of the HTML; a relative
+    # mathjax_path is taken relative to _static/, hence the "../".
+    html_extra_path: [_mathjax]
+    mathjax_path: ../mathjax/es5/tex-chtml.js
     numfig: true
     math_numfig: true
     math_eqref_format: "({number})"
