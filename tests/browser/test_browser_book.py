@@ -1,0 +1,277 @@
+"""The built book as a reader's browser sees it (headless Chromium on the book served at 127.0.0.1).
+
+Every page of _toc.yml is opened once; see conftest.py. Screenshots go to artifacts/screenshots/.
+"""
+
+import functools
+import json
+import re
+import urllib.error
+import urllib.request
+from html.parser import HTMLParser
+from pathlib import Path
+from urllib.parse import urldefrag, urlsplit
+
+import jupytext
+import nbformat
+import pytest
+from selenium.webdriver.common.by import By
+from selenium.webdriver.support import expected_conditions
+from selenium.webdriver.support.ui import WebDriverWait
+
+ROOT = Path(__file__).resolve().parents[2]
+
+# Raw TeX left in the visible text (outside code): a formula MathJax did not typeset.
+RAW_MATH = re.compile(r"\$\$|\\\(|\\\)|\\\[|\\\]|\\begin\{|\$\\|\\[a-zA-Z]+\{[^}]*\}\$")
+# Console messages a healthy page may print (none so far: every error fails the test).
+CONSOLE_ALLOWED = re.compile(r"favicon\.ico")
+# Schemes of requests that never leave the machine.
+LOCAL_SCHEMES = ("data:", "blob:", "about:", "chrome-extension:", "chrome:")
+
+
+class Anchors(HTMLParser):
+    """The ids (and <a name>s) of an HTML page: the targets a #fragment can land on."""
+
+    def __init__(self):
+        super().__init__()
+        self.ids = set()
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if attrs.get("id"):
+            self.ids.add(attrs["id"])
+        if tag == "a" and attrs.get("name"):
+            self.ids.add(attrs["name"])
+
+
+@functools.lru_cache(maxsize=None)
+def fetch(url):
+    """(HTTP status, content type, body) of a same-site URL."""
+    try:
+        with urllib.request.urlopen(url, timeout=30) as response:
+            return response.status, response.headers.get_content_type(), response.read()
+    except urllib.error.HTTPError as error:
+        return error.code, "", b""
+
+
+@functools.lru_cache(maxsize=None)
+def anchors(url):
+    parser = Anchors()
+    parser.feed(fetch(url)[2].decode("utf-8", errors="replace"))
+    return frozenset(parser.ids)
+
+
+def same_site_links(visit_record, site):
+    return [link for link in visit_record.links if link["href"].startswith(site)]
+
+
+def in_viewport(driver, element):
+    return driver.execute_script(
+        "const r = arguments[0].getBoundingClientRect(); return r.bottom > 0 && r.top < window.innerHeight;", element
+    )
+
+
+def wait_for_math(driver):
+    driver.execute_async_script(
+        "const done = arguments[arguments.length - 1];"
+        "(window.MathJax && MathJax.startup ? MathJax.startup.promise : Promise.resolve()).then(() => done(), () => done());"
+    )
+
+
+# --- every page -----------------------------------------------------------------------------------
+
+
+def test_math_is_typeset(visit, page):
+    state = visit(page).math
+    if state["formulas"]:
+        assert state["startup"] == "resolved", f"{page}: MathJax {state['startup']}"
+    else:
+        assert state["startup"] == "no formulas"
+    assert state["untypeset"] == [], f"{page}: formulas MathJax left as TeX"
+    assert state["errors"] == [], f"{page}: MathJax errors"
+    raw = sorted({match.group(0) for match in RAW_MATH.finditer(state["text"])})
+    assert raw == [], f"{page}: raw TeX in the visible text: {raw}"
+
+
+def test_images_load(visit, page):
+    broken = [image["src"] for image in visit(page).images if not (image["complete"] and image["width"] > 0)]
+    assert broken == [], f"{page}: images that did not load"
+
+
+def test_internal_links_and_anchors_resolve(visit, site, page):
+    record = visit(page)
+    broken = []
+    for link in same_site_links(record, site):
+        target, fragment = urldefrag(link["href"])
+        status, content_type, _ = fetch(target)
+        if status != 200:
+            broken.append(f"{link['raw']} -> HTTP {status}")
+        elif fragment and content_type == "text/html" and fragment not in anchors(target):
+            broken.append(f"{link['raw']} -> no id {fragment!r} in {urlsplit(target).path}")
+    assert broken == [], f"{page}: broken links"
+    assert same_site_links(record, site), f"{page}: no internal link at all (navigation missing?)"
+
+
+def test_console_has_no_errors(visit, page):
+    errors = [
+        entry["message"]
+        for entry in visit(page).console
+        if entry["level"] == "SEVERE" and not CONSOLE_ALLOWED.search(entry["message"])
+    ]
+    assert errors == [], f"{page}: console errors"
+
+
+def test_no_request_leaves_localhost(visit, site, page):
+    record = visit(page)
+    assert record.requests, f"{page}: no network request recorded (performance log not working?)"
+    outside = sorted(
+        {url for url in record.requests + record.resources if not (url.startswith(site) or url.startswith(LOCAL_SCHEMES))}
+    )
+    assert outside == [], f"{page}: requests that leave 127.0.0.1"
+
+
+# --- cross-references -----------------------------------------------------------------------------
+
+
+def cross_references(visit, site, pages, kind):
+    """Every in-article cross-reference of the book whose target id matches `kind`."""
+    refs = {}
+    for page in pages:
+        for ref in visit(page).refs:
+            target, fragment = urldefrag(ref["href"])
+            if target.startswith(site) and kind(fragment, anchors(target)):
+                refs.setdefault(ref["href"], (page, ref["text"]))
+    return refs
+
+
+def test_equation_references_land_on_the_equation(visit, driver, site, pages):
+    refs = cross_references(visit, site, pages, lambda fragment, ids: fragment.startswith("equation-"))
+    assert refs, "no {eq} cross-reference in any page of the book"
+    for href, (page, text) in refs.items():
+        driver.get(href)
+        wait_for_math(driver)
+        target = driver.find_element(By.ID, urldefrag(href)[1])
+        where = f"{page}: {text} -> {href}"
+        assert "math" in target.get_attribute("class").split(), where
+        assert target.find_elements(By.CSS_SELECTOR, "mjx-container[display='true']"), f"{where}: not a typeset equation"
+        assert re.search(r"\(\d+(\.\d+)*\)", target.find_element(By.CLASS_NAME, "eqno").text), f"{where}: no number"
+        assert in_viewport(driver, target), f"{where}: the equation is not on screen"
+
+
+def test_proposition_references_land_on_the_box(visit, driver, site, pages):
+    def is_proof_box(fragment, ids):
+        return fragment in ids and not fragment.startswith("equation-")
+
+    boxes = {}
+    for href, (page, text) in cross_references(visit, site, pages, is_proof_box).items():
+        driver.get(href)
+        target = driver.find_element(By.ID, urldefrag(href)[1])
+        if "proof" in target.get_attribute("class").split():
+            boxes[href] = (page, text, target)
+            assert in_viewport(driver, target), f"{page}: {text} -> {href}: the box is not on screen"
+            assert target.find_element(By.CLASS_NAME, "admonition-title").text, f"{page}: {text}: box without a title"
+    assert boxes, "no {prf:ref} cross-reference to a proposition (or theorem, lemma) box in any page"
+
+
+# --- reader features ------------------------------------------------------------------------------
+
+
+def test_search_finds_rodrigues(driver, site, book):
+    driver.get(site + "search.html?q=Rodrigues")
+    results = WebDriverWait(driver, 30).until(
+        expected_conditions.presence_of_all_elements_located((By.CSS_SELECTOR, "#search-results ul.search li"))
+    )
+    assert results, "search.html?q=Rodrigues found nothing"
+    assert "Rodrigues" in driver.find_element(By.ID, "search-results").text
+
+
+def test_chapters_and_equations_are_numbered(driver, visit, site, chapters, chapter):
+    visit(chapter)
+    driver.get(site + chapter)
+    number = chapters.index(chapter) + 1
+    title = driver.find_element(By.CSS_SELECTOR, "article.bd-article h1")
+    assert title.text.startswith(f"{number}. "), f"{chapter}: title {title.text!r} is not numbered {number}."
+    for equation in driver.find_elements(By.CSS_SELECTOR, "article.bd-article div.math[id^='equation-']"):
+        label = equation.find_element(By.CLASS_NAME, "eqno").get_attribute("textContent")
+        assert re.match(rf"\({number}\.\d+\)", label), f"{chapter}: equation {equation.get_attribute('id')} numbered {label!r}"
+
+
+def test_chapter_links_the_notation_page(visit, site, chapter):
+    article_links = [link for link in visit(chapter).links if link["inArticle"]]
+    to_notation = [link for link in article_links if urlsplit(link["href"]).path.endswith("/notation.html")]
+    assert to_notation, f"{chapter}: the text links nowhere to the notation page (notation.md)"
+
+
+def test_chapter_downloads_as_a_notebook(visit, driver, site, chapter):
+    visit(chapter)
+    driver.get(site + chapter)
+    button = driver.find_element(By.CSS_SELECTOR, ".dropdown-download-buttons a[href$='.ipynb']")
+    href = button.get_attribute("href")
+    text = driver.execute_async_script(
+        "const done = arguments[arguments.length - 1];"
+        "fetch(arguments[0]).then(r => r.ok ? r.text() : 'HTTP ' + r.status).then(done, e => done(String(e)));",
+        href,
+    )
+    notebook = nbformat.reads(text, as_version=4)
+    nbformat.validate(notebook)
+    source = jupytext.read(ROOT / chapter.replace(".html", ".md"))
+    code = [cell.source for cell in notebook.cells if cell.cell_type == "code"]
+    assert code == [cell.source for cell in source.cells if cell.cell_type == "code"], (
+        f"{href}: not the code of {chapter.replace('.html', '.md')} (is the built book older than the chapter?)")
+    assert notebook.metadata.kernelspec.name == "python3"
+
+
+def test_collapsible_solutions(visit, driver, site, pages):
+    found = []
+    for page in pages:
+        visit(page)
+        driver.get(site + page)
+        for solution in driver.find_elements(By.CSS_SELECTOR, "article.bd-article .solution.dropdown"):
+            body = solution.find_element(By.CSS_SELECTOR, ".admonition-title ~ *")
+            assert not body.is_displayed(), f"{page}: a solution is open before the reader asks"
+            driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", solution)
+            solution.find_element(By.CSS_SELECTOR, "button.toggle-button").click()
+            WebDriverWait(driver, 5).until(lambda _: body.is_displayed())
+            found.append(page)
+    assert found, "no collapsible {solution} (sphinx-exercise, :class: dropdown) in any page"
+
+
+def test_bibliography_lists_the_references(visit, driver, site, pages):
+    page = "bibliography.html"
+    visit(page)
+    driver.get(site + page)
+    entries = driver.find_elements(By.CSS_SELECTOR, "article.bd-article .citation, article.bd-article dl.citation > dt")
+    assert entries, "the bibliography page lists no reference"
+    cited = {urldefrag(link["href"])[1] for p in pages for link in visit(p).links
+             if link["inArticle"] and "bibliography.html#" in link["href"]}
+    assert cited, "no {cite} in any page links to the bibliography"
+
+
+def luminance(css_color):
+    """Relative luminance (WCAG) of a CSS rgb()/rgba() colour."""
+    channels = [int(value) / 255 for value in re.findall(r"[\d.]+", css_color)[:3]]
+    linear = [c / 12.92 if c <= 0.03928 else ((c + 0.055) / 1.055) ** 2.4 for c in channels]
+    return 0.2126 * linear[0] + 0.7152 * linear[1] + 0.0722 * linear[2]
+
+
+def contrast(foreground, background):
+    lighter, darker = sorted((luminance(foreground), luminance(background)), reverse=True)
+    return (lighter + 0.05) / (darker + 0.05)
+
+
+@pytest.mark.parametrize("theme", ["light", "dark"])
+def test_theme_is_readable(themed, driver, book, chapters, theme):
+    """Text contrast (WCAG AAA, 7:1) in both themes, on the first chapter with a figure."""
+    page = next((c for c in chapters if "<img" in (book / c).read_text(encoding="utf-8")), chapters[0])
+    state = themed(page, theme)
+    assert driver.execute_script("return document.documentElement.dataset.theme") == theme
+    assert state["errors"] == [] and state["untypeset"] == []
+    colours = driver.execute_script(
+        "const p = document.querySelector('article.bd-article p');"
+        "return [getComputedStyle(p).color, getComputedStyle(document.body).backgroundColor];"
+    )
+    assert contrast(*colours) >= 7, f"{page} ({theme}): text {colours[0]} on {colours[1]}"
+    for image in driver.find_elements(By.CSS_SELECTOR, "article.bd-article .cell_output img, article.bd-article figure img"):
+        paper = image.value_of_css_property("background-color")
+        if theme == "dark":
+            assert luminance(paper) > 0.9, f"{page}: a figure on {paper} in the dark theme"
