@@ -1,1 +1,9 @@
-"""grading: the autograder for the book's exercise notebooks (see README, instructor section)."""
+"""grading: the book's autograder. ``from grading import check`` gives the notebooks' self-check.
+
+Run ``python -m grading --help`` for the instructor's commands (grade, batch, gradescope,
+generate, execute).
+"""
+
+from .selfcheck import check
+
+__all__ = ["check"]

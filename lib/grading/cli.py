@@ -1,0 +1,104 @@
+"""The command line: ``python -m grading grade|batch|gradescope|generate|execute``."""
+
+import argparse
+import sys
+from pathlib import Path
+
+from .paths import exercises_dir, solutions_dir
+from .sandbox import CPU_SECONDS, Limits
+
+
+def pick_submission(path, exercise):
+    """A notebook path from a file or a folder (the one named <exercise>.ipynb, else the only one)."""
+    path = Path(path)
+    if not path.is_dir():
+        return path, None
+    notebooks = sorted(path.glob("*.ipynb"))
+    named = [p for p in notebooks if exercise and p.stem == exercise]
+    if named or len(notebooks) == 1:
+        return (named or notebooks)[0], None
+    if not notebooks:
+        return None, f"no notebook (*.ipynb) was submitted in {path}"
+    return None, f"{len(notebooks)} notebooks were submitted; submit one, named {exercise or 'exNN-name'}.ipynb"
+
+
+def cmd_grade(args):
+    from .grader import error_results, grade_notebook, write_results
+
+    try:
+        submission, problem = pick_submission(args.submission, args.exercise)
+        results = error_results(problem) if problem else grade_notebook(submission, args.exercise, Limits(args.cpu_seconds))
+    except Exception as exc:  # results.json is written whatever happens
+        results = error_results(f"the grader could not grade this submission: {type(exc).__name__}: {exc}")
+    write_results(results, args.out)
+    print(results["output"].splitlines()[0] if results["output"] else "")
+    return 0
+
+
+def cmd_batch(args):
+    from .batch import grade_folder
+
+    rows = grade_folder(args.folder, args.exercise, args.csv, args.jobs, Limits(args.cpu_seconds))
+    print(f"graded {len(rows)} submissions into {args.csv}")
+    return 0
+
+
+def cmd_gradescope(args):
+    from .gradescope import build_zip
+
+    names = build_zip(args.exercise, args.out)
+    print(f"wrote {args.out} ({len(names)} files)")
+    return 0
+
+
+def cmd_generate(args):
+    from .generate import generate
+
+    for path in generate(args.solutions, args.exercises):
+        print(f"wrote {path}")
+    return 0
+
+
+def cmd_execute(args):
+    from .execute import execute_notebook
+
+    paths = args.notebooks or sorted(solutions_dir().glob("*.ipynb"))
+    for path in paths:
+        print(f"executed {execute_notebook(path)}")
+    return 0
+
+
+def parser():
+    p = argparse.ArgumentParser(prog="python -m grading", description="Autograder of the book's exercises.")
+    sub = p.add_subparsers(dest="command", required=True)
+    g = sub.add_parser("grade", help="grade one submission into Gradescope's results.json")
+    g.add_argument("submission", help="the notebook, or a folder holding it")
+    g.add_argument("--exercise", help="exNN-name (default: the notebook's metadata)")
+    g.add_argument("--out", default="results.json")
+    b = sub.add_parser("batch", help="grade every notebook in a folder into a CSV")
+    b.add_argument("folder")
+    b.add_argument("--exercise", required=True)
+    b.add_argument("--csv", default="grades.csv")
+    b.add_argument("--jobs", type=int, default=2)
+    for s in (g, b):
+        s.add_argument("--cpu-seconds", type=int, default=CPU_SECONDS, help="CPU time limit per question")
+    z = sub.add_parser("gradescope", help="build a Gradescope autograder zip")
+    z.add_argument("--exercise", required=True)
+    z.add_argument("--out", default="autograder.zip")
+    n = sub.add_parser("generate", help="write exercises/ from the solution masters")
+    n.add_argument("--solutions", default=str(solutions_dir()))
+    n.add_argument("--exercises", default=str(exercises_dir()))
+    e = sub.add_parser("execute", help="re-execute solution masters in place (fresh outputs)")
+    e.add_argument("notebooks", nargs="*")
+    return p
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
+    commands = {"grade": cmd_grade, "batch": cmd_batch, "gradescope": cmd_gradescope,
+                "generate": cmd_generate, "execute": cmd_execute}
+    return commands[args.command](args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

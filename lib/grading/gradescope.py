@@ -1,0 +1,73 @@
+"""A Gradescope autograder zip that runs this same grader on /autograder/submission/*.ipynb.
+
+The zip holds setup.sh (installs the pinned dependencies), run_autograder, requirements.txt,
+the packages lib/grading and lib/rigidbody, and the exercise's solution master.
+"""
+
+import zipfile
+from pathlib import Path
+
+from .paths import REPO, master_path
+from .spec import load_spec
+
+#: The grader's dependencies (numpy and nbformat with nbformat's own), pinned from constraints.txt.
+DEPENDENCIES = ("numpy", "nbformat", "fastjsonschema", "jsonschema", "jsonschema-specifications", "referencing",
+                "rpds-py", "attrs", "jupyter_core", "platformdirs", "traitlets", "typing_extensions")
+
+SETUP = """#!/usr/bin/env bash
+# Gradescope runs this once when it builds the autograder image.
+set -euo pipefail
+cd /autograder/source
+if ! command -v python3 >/dev/null || ! python3 -m pip --version >/dev/null 2>&1; then
+    apt-get update && apt-get install -y python3 python3-pip
+fi
+python3 -m pip install --no-cache-dir -r requirements.txt || python3 -m pip install --no-cache-dir --break-system-packages -r requirements.txt
+"""
+
+RUN = """#!/usr/bin/env bash
+# Gradescope runs this for every submission, as root. GRADING_AUTOGRADER_ROOT replaces
+# /autograder for a local try (the grader's own tests use it).
+set -uo pipefail
+ROOT="${{GRADING_AUTOGRADER_ROOT:-/autograder}}"
+mkdir -p "$ROOT/results"
+export PYTHONPATH="$ROOT/source/lib"
+export GRADING_SOLUTIONS="$ROOT/source/solutions"
+python3 -m grading grade "$ROOT/submission" --exercise {exercise} --out "$ROOT/results/results.json"
+"""
+
+
+def pinned_requirements(constraints=REPO / "constraints.txt"):
+    """The requirement lines of DEPENDENCIES, with the exact pins of constraints.txt/requirements.txt."""
+    pins = {}
+    for source in (constraints, REPO / "requirements.txt"):
+        for line in Path(source).read_text().splitlines():
+            if "==" in line and not line.startswith("#"):
+                name, version = line.split("==", 1)
+                pins[name.strip().lower().replace("_", "-")] = version.strip()
+    return [f"{name}=={pins[name.lower().replace('_', '-')]}" for name in DEPENDENCIES]
+
+
+def package_files(package):
+    root = REPO / "lib" / package
+    return sorted(p for p in root.rglob("*.py") if "__pycache__" not in p.parts)
+
+
+def build_zip(exercise, out):
+    """Write the autograder zip for ``exercise`` to ``out``; the names it holds."""
+    load_spec(exercise)
+    entries = {
+        "setup.sh": SETUP,
+        "run_autograder": RUN.format(exercise=exercise),
+        "requirements.txt": "\n".join(pinned_requirements()) + "\n",
+        f"solutions/{exercise}.ipynb": master_path(exercise).read_text(),
+    }
+    for package in ("grading", "rigidbody"):
+        for path in package_files(package):
+            entries[f"lib/{path.relative_to(REPO / 'lib')}"] = path.read_text()
+    with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zf:
+        for name, text in sorted(entries.items()):
+            info = zipfile.ZipInfo(name, date_time=(2020, 1, 1, 0, 0, 0))
+            info.external_attr = (0o755 if name in ("setup.sh", "run_autograder") else 0o644) << 16
+            info.compress_type = zipfile.ZIP_DEFLATED
+            zf.writestr(info, text)
+    return sorted(entries)
