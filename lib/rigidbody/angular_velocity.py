@@ -7,7 +7,7 @@ For R in SO(3), R^{-1} = R^T.
 import numpy as np
 
 from ._validate import as_matrices
-from .logarithm import ROTATION_TOLERANCE, _check_rotation
+from .rotation import ROTATION_TOLERANCE, require_rotation
 from .skew import vee
 
 #: How far from skew-symmetric Rdot R^T may be, relative to |Rdot|, before it is refused.
@@ -41,12 +41,18 @@ def body_angular_velocity(R, Rdot):
 def _rotation_and_derivative(R, Rdot):
     R = as_matrices(R, "R")
     Rdot = as_matrices(Rdot, "Rdot")
-    _check_rotation(R, ROTATION_TOLERANCE)
+    try:
+        np.broadcast_shapes(R.shape, Rdot.shape)
+    except ValueError:
+        raise ValueError(
+            f"R and Rdot must have the same batch shape (or broadcast); got shapes {R.shape} and {Rdot.shape}"
+        ) from None
+    require_rotation(R, ROTATION_TOLERANCE)
     return R, Rdot
 
 
 def _tangent_vee(W, Rdot, what):
-    scale = max(1.0, float(np.max(np.abs(Rdot))))
+    scale = max(1.0, float(np.max(np.abs(Rdot), initial=0.0)))
     try:
         return vee(W, tol=TANGENT_TOLERANCE * scale)
     except ValueError as exc:

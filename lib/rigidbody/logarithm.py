@@ -1,26 +1,69 @@
 """The matrix logarithm on SO(3): from R back to exponential coordinates (book eq. eq-log-theta).
 
-theta = atan2(|v|, (tr R - 1)/2) with v = vee((R - R^T)/2) = sin(theta) omega_hat, never the
-arccos of a clipped trace. Past theta = pi/2 the axis comes from the symmetric part
-(R + R^T)/2 - cos(theta) I = (1 - cos(theta)) omega_hat omega_hat^T, whose largest diagonal
-column is well conditioned even at theta = pi; its sign is fixed by v.
+With u = vee(R - R^T) = 2 sin(theta) omega_hat and t = tr R - 1 = 2 cos(theta),
+theta = atan2(|u|, t), never the arccos of a clipped trace: it is accurate at both ends and
+stays defined when rounding puts tr R just outside [-1, 3].
+
+Up to theta = pi/2 the vector is w = u theta / |u|. Past pi/2, where |u| shrinks to the
+rounding noise at theta = pi, the axis comes from the symmetric part instead:
+K = R + R^T - t I = 2 (1 - cos(theta)) omega_hat omega_hat^T. Its column j with the largest
+diagonal entry K_jj = 2 (1 - cos(theta)) omega_hat_j^2 >= 2/3 is parallel to omega_hat and well
+conditioned, even at theta = pi; its sign is fixed by u (at theta = pi exactly, where u carries
+no sign, w and -w are both correct).
 """
 
 import numpy as np
 
+from ._blocks import map_blocks
 from ._validate import as_matrices
-from .rotation import orthogonality_error
-from .skew import skew_part_vector
+from .rotation import ROTATION_TOLERANCE, require_rotation
 
-#: log3 accepts R when max |R^T R - I| <= this, and det R > 0.
-ROTATION_TOLERANCE = 1e-6
+#: Divisors are clamped to at least this, so the branch not taken never divides 0 by 0.
+_TINY = 1e-300
 
 
-def log3(R, tol=ROTATION_TOLERANCE):
+def _block_report(r):
+    """max |R^T R - I| and min det R over a block of rows r (9, m) with r[3 i + j] = R_ij."""
+    columns = (r[0::3], r[1::3], r[2::3])
+    deviations = []
+    for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)):
+        gram = np.einsum("km,km->m", columns[i], columns[j])
+        deviations += [gram.max() - (i == j), (i == j) - gram.min()]
+    det = r[0] * (r[4] * r[8] - r[5] * r[7]) - r[1] * (r[3] * r[8] - r[5] * r[6]) + r[2] * (r[3] * r[7] - r[4] * r[6])
+    return np.max(deviations), det.min()
+
+
+def _log_rows(r, w, check):
+    """Kernel of log3 on one block: r (9, m) holds R_ij in r[3 i + j]; w receives (3, m)."""
+    report = _block_report(r) if check else None
+    t = r[0] + r[4] + r[8] - 1.0
+    ux, uy, uz = r[7] - r[5], r[2] - r[6], r[3] - r[1]
+    u_norm = np.sqrt(ux * ux + uy * uy + uz * uz)
+    theta = np.arctan2(u_norm, t)
+    # theta > pi/2: the column of K = R + R^T - t I with the largest diagonal entry
+    d0, d1, d2 = 2.0 * r[0] - t, 2.0 * r[4] - t, 2.0 * r[8] - t
+    px, py, pz = r[5] + r[7], r[2] + r[6], r[1] + r[3]
+    first, second = (d0 >= d1) & (d0 >= d2), d1 >= d2
+    kx = np.where(first, d0, np.where(second, pz, py))
+    ky = np.where(first, pz, np.where(second, d1, px))
+    kz = np.where(first, py, np.where(second, px, d2))
+    k_norm = np.sqrt(kx * kx + ky * ky + kz * kz)  # >= 2/3 where it is used
+    k_scale = np.copysign(theta / np.maximum(k_norm, _TINY), kx * ux + ky * uy + kz * uz)
+    u_scale = theta / np.maximum(u_norm, _TINY)
+    obtuse = t < 0.0
+    scale = np.where(obtuse, k_scale, u_scale)
+    for out, k, u in zip(w, (kx, ky, kz), (ux, uy, uz)):
+        np.multiply(np.where(obtuse, k, u), scale, out=out)
+    return report
+
+
+def log3(R, tol=ROTATION_TOLERANCE, check=True):
     """Exponential coordinates w = omega_hat * theta of R, with theta in [0, pi] (book eq. eq-log-theta).
 
-    At theta = pi both w and -w are correct; either may be returned. Raises ValueError when
-    R is not a rotation within ``tol`` (max |R^T R - I|) or is a reflection.
+    At theta = pi both w and -w are correct; either may be returned. With ``check`` (the default)
+    it raises ValueError when R is not a rotation within ``tol`` (max |R^T R - I|) or is a
+    reflection; ``check=False`` skips that test (about a third of the time) for input known to be
+    in SO(3), and then returns a meaningless but finite w for a matrix that is not.
 
     >>> np.round(log3([[0, -1, 0], [1, 0, 0], [0, 0, 1]]), 12)
     array([0.        , 0.        , 1.57079633])
@@ -29,40 +72,12 @@ def log3(R, tol=ROTATION_TOLERANCE):
     >>> log3(2 * np.eye(3))
     Traceback (most recent call last):
     ...
-    ValueError: R is not a rotation matrix: max |R^T R - I| is 3 (tolerance 1e-06)
+    ValueError: R is not a rotation matrix: max |R^T R - I| is 3; expected at most 1e-06
     """
     R = as_matrices(R, "R")
-    _check_rotation(R, tol)
-    v = skew_part_vector(R)
-    sin_theta = np.sqrt(np.sum(v * v, axis=-1))
-    cos_theta = 0.5 * (R[..., 0, 0] + R[..., 1, 1] + R[..., 2, 2] - 1.0)
-    theta = np.arctan2(sin_theta, cos_theta)
-    scale = theta / np.where(sin_theta > 0, sin_theta, 1.0)
-    w = v * scale[..., None]
-    obtuse = cos_theta < 0
-    if np.any(obtuse):
-        w[obtuse] = _axis_from_symmetric_part(R[obtuse], v[obtuse], cos_theta[obtuse]) * theta[obtuse][..., None]
-    return w
-
-
-def _axis_from_symmetric_part(R, v, cos_theta):
-    """Unit axis of rotations with theta > pi/2, from (R + R^T)/2 - cos(theta) I, signed by v."""
-    S = 0.5 * (R + np.swapaxes(R, -1, -2))
-    diag = np.stack([S[:, 0, 0], S[:, 1, 1], S[:, 2, 2]], axis=-1) - cos_theta[:, None]
-    j = np.argmax(diag, axis=-1)
-    rows = np.arange(len(j))
-    column = S[rows, :, j]
-    column[rows, j] = diag[rows, j]
-    axis = column / np.linalg.norm(column, axis=-1, keepdims=True)
-    flip = np.sum(axis * v, axis=-1) < 0
-    axis[flip] = -axis[flip]
-    return axis
-
-
-def _check_rotation(R, tol):
-    err = orthogonality_error(R)
-    worst = float(np.max(err))
-    if worst > tol:
-        raise ValueError(f"R is not a rotation matrix: max |R^T R - I| is {worst:.3g} (tolerance {tol:g})")
-    if np.any(np.linalg.det(R) < 0):
-        raise ValueError("R is not a rotation matrix: det R is -1 (a reflection); expected det R = +1")
+    w, reports = map_blocks(lambda r, out: _log_rows(r, out, check), R.reshape(-1, 9), 3)
+    if check and reports:
+        deviation, det = np.array(reports).T
+        if not (deviation.max() <= tol and det.min() > 0):  # written so that a NaN fails too
+            require_rotation(R, tol)
+    return w.reshape(R.shape[:-1])

@@ -38,12 +38,12 @@ def vee(W, tol=SKEW_TOLERANCE):
     >>> vee(np.eye(3))
     Traceback (most recent call last):
     ...
-    ValueError: W is not skew-symmetric: |W + W^T|/2 reaches 1 (tolerance 1e-09)
+    ValueError: W is not skew-symmetric: |W + W^T|/2 reaches 1; expected at most 1e-09
     """
     W = as_matrices(W, "W")
-    sym_part = np.max(np.abs(W + np.swapaxes(W, -1, -2)) / 2)
+    sym_part = np.max(np.abs(W + np.swapaxes(W, -1, -2)), initial=0.0) / 2
     if sym_part > tol:
-        raise ValueError(f"W is not skew-symmetric: |W + W^T|/2 reaches {sym_part:.3g} (tolerance {tol:g})")
+        raise ValueError(f"W is not skew-symmetric: |W + W^T|/2 reaches {sym_part:.3g}; expected at most {tol:g}")
     return skew_part_vector(W)
 
 
