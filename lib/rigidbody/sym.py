@@ -137,3 +137,48 @@ def simplify_entries(M):
     [0, 0, 1]])
     """
     return sp.Matrix(M).applyfunc(lambda entry: sp.trigsimp(sp.expand(entry)))
+
+
+def reduce_trig(expr, angles):
+    """Normal form of a polynomial in sin and cos of independent ``angles``, modulo sin^2 + cos^2 = 1.
+
+    Multiple angles are expanded first (sin(2a) -> 2 sin(a) cos(a)); then sin(a), cos(a) become
+    variables s, c and the polynomial is divided by s^2 + c^2 - 1 for each angle (these divisors
+    form a Groebner basis, so the remainder is unique). An expression that vanishes identically
+    therefore reduces to exactly 0, much faster than trigsimp or simplify. Works on matrices too.
+
+    >>> a, b = sp.symbols("a b")
+    >>> reduce_trig(sp.sin(a)**4 + 2*sp.sin(a)**2*sp.cos(a)**2 + sp.cos(a)**4, [a])
+    1
+    >>> reduce_trig(rotation_zyx(a, b, 0).T * rotation_zyx(a, b, 0) - sp.eye(3), [a, b])
+    Matrix([
+    [0, 0, 0],
+    [0, 0, 0],
+    [0, 0, 0]])
+    >>> reduce_trig(sp.tan(a), [a])
+    Traceback (most recent call last):
+    ...
+    ValueError: reduce_trig needs a polynomial in sin and cos of [a]; got tan(a)
+    """
+    angles = list(angles)
+    pairs = [(sp.Dummy(f"s_{angle}"), sp.Dummy(f"c_{angle}")) for angle in angles]
+    forward = {}
+    for angle, (s, c) in zip(angles, pairs):
+        forward[sp.sin(angle)], forward[sp.cos(angle)] = s, c
+    back = {variable: function for function, variable in forward.items()}
+    generators = [g for pair in pairs for g in pair]
+    identities = [s**2 + c**2 - 1 for s, c in pairs]
+
+    def reduce_one(entry):
+        polynomial = sp.expand(sp.expand(sp.expand_trig(entry)).xreplace(forward))
+        if polynomial == 0:
+            return sp.Integer(0)
+        leftover = [f for f in polynomial.atoms(sp.Function) if f.has(*angles)]
+        if leftover or not polynomial.is_polynomial(*generators):
+            raise ValueError(f"reduce_trig needs a polynomial in sin and cos of {angles}; got {entry}")
+        _, remainder = sp.reduced(polynomial, identities, *generators)
+        return sp.expand(remainder).xreplace(back)
+
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(reduce_one)
+    return reduce_one(sp.sympify(expr))
