@@ -37,7 +37,7 @@ class Program:
         return any(name in s.names for s in self.statements)
 
     def needed_by(self, target):
-        """The statements that ``target`` needs, transitively by name, in notebook order; imports always."""
+        """The statements that ``target`` needs, transitively by name, in notebook order (star imports always)."""
         needed, frontier = set(), {target}
         while frontier:
             needed |= frontier

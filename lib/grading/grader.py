@@ -56,8 +56,8 @@ def question_tests(question, cases, verdicts, header):
         lines += [case_line(question, cases[i], verdicts[i]) for i in idx]
         tests.append({
             "name": f"{question.id} {question.name}: {label}",
-            "score": round(question.points * passed / len(cases), 4),
-            "max_score": round(question.points * len(idx) / len(cases), 4),
+            "score": round(question.points * passed / len(cases), 6),
+            "max_score": round(question.points * len(idx) / len(cases), 6),
             "status": "passed" if passed == len(idx) else "failed",
             "output": "\n".join(lines),
             "visibility": visibility,

@@ -1,6 +1,7 @@
 """The child process that runs a student's code for one question. Run as a script, never imported.
 
-It imports only the standard library and numpy (plus the modules the submission imports, from an
+Started with ``python -I -S`` (no site: faster), it adds the parent's library folders to
+sys.path itself. It imports only the standard library and numpy (plus the modules the submission imports, from an
 allow-list, before the sandbox closes). It reads one JSON request on stdin, confines itself
 (resource limits; when started as root: chroot into an empty directory and an unprivileged uid),
 runs the needed statements, calls the function on each case's inputs and writes one JSON line
@@ -15,7 +16,7 @@ import resource
 import sys
 import traceback
 
-import numpy as np
+np = None  # numpy, imported in main() once sys.path holds the parent's library folders
 
 #: Packages a submission may import; they are imported before the sandbox closes (chroot hides the disk).
 ALLOWED_PACKAGES = ("numpy", "math", "cmath", "functools", "itertools", "collections", "operator", "fractions",
@@ -122,6 +123,9 @@ def main():
     sys.stdin.close()
     out = os.fdopen(os.dup(1), "w")
     sys.path.extend(request["path"])
+    global np
+    import numpy as np
+
     preimport(request["preimport"])
     confine(request["sandbox"])
     reply = run(request)

@@ -1,6 +1,6 @@
 """Running one question of a submission in a confined child process (the parent's side).
 
-The child is ``python -I runner.py`` with a minimal environment; it gets the statements, the
+The child is ``python -I -S runner.py`` with a minimal environment; it gets the statements, the
 target name and the cases' inputs as JSON on stdin, and its answer is the last stdout line
 that starts with a random per-run token. Limits: CPU seconds and a wall-clock timeout, address
 space, output size, no new processes; as root also chroot into an empty directory and a
@@ -56,9 +56,13 @@ class Run:
 
 
 def library_path():
-    """The folder holding the rigidbody package, so that submissions may import it (as students can)."""
-    spec = importlib.util.find_spec("rigidbody")
-    return [str(Path(spec.origin).parent.parent)] if spec and spec.origin else []
+    """The folders holding numpy and rigidbody (submissions may import rigidbody, as students can)."""
+    folders = []
+    for name in ("numpy", "rigidbody"):
+        spec = importlib.util.find_spec(name)
+        if spec and spec.origin:
+            folders.append(str(Path(spec.origin).parent.parent))
+    return list(dict.fromkeys(folders))
 
 
 def child_env():
@@ -118,7 +122,7 @@ def run_question(statements, target, kind, cases, preimport, limits=None):
                    "preimport": preimport, "path": library_path(), "sandbox": sandbox_settings(workdir, limits)}
         out_path, err_path = os.path.join(workdir, "stdout"), os.path.join(workdir, "stderr")
         with open(out_path, "wb") as out, open(err_path, "wb") as err:
-            proc = subprocess.Popen([sys.executable, "-I", str(RUNNER)], stdin=subprocess.PIPE, stdout=out,
+            proc = subprocess.Popen([sys.executable, "-I", "-S", str(RUNNER)], stdin=subprocess.PIPE, stdout=out,
                                     stderr=err, env=child_env(), cwd=workdir, close_fds=True)
             try:
                 proc.communicate(json.dumps(request).encode(), timeout=limits.wall_seconds)

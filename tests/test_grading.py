@@ -1,0 +1,107 @@
+"""The grader's parts: reading hostile notebooks, extracting code, comparing, and the child's confinement."""
+
+import json
+import os
+
+import nbformat
+import numpy as np
+import pytest
+
+from grading.compare import Allclose, ExponentialCoordinates, SameRotation
+from grading.extract import extract
+from grading.grader import grade_notebook
+from grading.notebook import read_notebook_text
+from grading.paths import master_path
+from grading.sandbox import Limits, parse_reply, run_question
+
+ROOT = os.geteuid() == 0
+needs_root = pytest.mark.skipif(not ROOT, reason="the chroot and uid confinement exist only when the grader runs as root")
+
+
+def run_function(source, name="f", cases=((),), modules=("os",)):
+    program = extract([source])
+    statements = [{"source": s.source, "filename": s.filename, "lineno": s.lineno} for s in program.needed_by(name)]
+    return run_question(statements, name, "function", [list(c) for c in cases], list(modules), Limits(cpu_seconds=2))
+
+
+def test_invalid_json_nbformat3_and_non_notebooks_are_named():
+    assert "not JSON" in read_notebook_text('{"cells": [')[1]
+    assert "nbformat 3" in read_notebook_text(json.dumps({"nbformat": 3, "worksheets": []}))[1]
+    assert "not a notebook" in read_notebook_text("[1, 2]")[1]
+    nb, error = read_notebook_text(nbformat.writes(nbformat.v4.new_notebook()))
+    assert error is None and nb.cells == []
+
+
+def test_extract_keeps_definitions_and_skips_calls_loops_and_attribute_patches():
+    program = extract(["import numpy as np\nprint(1)\nfor i in range(3):\n    pass\nnp.allclose = None\nK = 2\n",
+                       "def f(x):\n    return K * x\n", "def g():\n    return 0\n", "from grading import check\ncheck('q1')"])
+    assert [s.names for s in program.statements] == [("np",), ("K",), ("f",), ("g",)]
+    assert [s.names for s in program.needed_by("f")] == [("K",), ("f",)]
+
+
+def test_extract_reports_unparsable_cells_and_strips_magics():
+    program = extract(["%matplotlib inline\nx = 1", "def f(:\n"])
+    assert [s.names for s in program.statements] == [("x",)]
+    assert program.problems == ["code cell 2 was skipped: it does not parse (SyntaxError line 1: invalid syntax)"]
+
+
+def test_comparators_accept_right_answers_and_name_the_failure():
+    assert Allclose()([1.0, 2.0], np.array([1.0, 2.0])).ok
+    assert Allclose()([1.0], np.array([1.0, 2.0])).kind == "wrong shape"
+    assert Allclose()([np.nan, 2.0], np.array([1.0, 2.0])).kind == "not finite"
+    half_turn = np.diag([1.0, -1.0, -1.0])
+    assert SameRotation()(half_turn.tolist(), half_turn).ok
+    assert ExponentialCoordinates()([-np.pi, 0, 0], np.array([np.pi, 0, 0])).ok
+    assert not ExponentialCoordinates()([-1.0, 0, 0], np.array([1.0, 0, 0])).ok
+
+
+def test_reply_needs_the_run_token_and_the_right_number_of_results():
+    token = "a" * 32
+    good = json.dumps({"problems": [], "missing": False, "results": [{"value": 1}]})
+    assert parse_reply(f"{'b' * 32}{good}\n", token, 1) is None
+    assert parse_reply(f"{token}{good}\n", token, 2) is None
+    assert parse_reply(f"noise\n{token}{good}\n", token, 1).results == [{"value": 1}]
+
+
+def test_child_returns_values_and_errors_per_case():
+    run = run_function("import numpy as np\ndef f(x):\n    return np.asarray(x) * 2 if x[0] else 1 / 0", cases=(([1, 2],), ([0, 1],)))
+    assert run.results[0] == {"value": [2.0, 4.0]}
+    assert run.results[1]["error"].startswith("ZeroDivisionError: division by zero (<cell 1> line 3)")
+
+
+def test_child_cannot_start_processes():
+    run = run_function("import os\ndef f():\n    return os.fork()")
+    assert "error" in run.results[0] and ("BlockingIOError" in run.results[0]["error"] or "OSError" in run.results[0]["error"])
+
+
+def test_child_memory_and_cpu_are_limited():
+    assert "MemoryError" in run_function("import numpy as np\ndef f():\n    return np.ones(10**10)[:1]", modules=["numpy"]).results[0]["error"]
+    assert "CPU time limit" in run_function("def f():\n    while True:\n        pass").failure
+
+
+def test_child_gets_a_minimal_environment():
+    run = run_function("import os\ndef f():\n    return len(os.environ) - len([k for k in os.environ if k in ('PATH', 'LC_ALL', 'PYTHONHASHSEED', 'OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS', 'OPENBLAS_CORETYPE', 'OPENBLAS_L2_SIZE')])")
+    assert run.results == [{"value": 0.0}]
+
+
+@needs_root
+def test_child_runs_unprivileged_in_an_empty_root():
+    run = run_function("import os\ndef f():\n    return [os.getuid(), os.geteuid(), os.path.exists('/usr'), os.path.exists('/work')]")
+    uid, euid, usr, work = run.results[0]["value"]
+    assert uid != 0 and euid != 0 and not usr and not work
+
+
+@needs_root
+def test_child_cannot_read_the_solutions_or_import_the_grader():
+    master = str(master_path("ex02-angular-velocity"))
+    run = run_function(f"def f():\n    return len(open({master!r}).read())")
+    assert run.results[0]["error"].startswith("FileNotFoundError")
+    run = run_function("def f():\n    import grading.specs\n    return 1")
+    assert run.results[0]["error"].startswith("ModuleNotFoundError")
+
+
+def test_grade_without_exercise_or_metadata_still_gives_results(tmp_path):
+    path = tmp_path / "anonymous.ipynb"
+    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("x = 1")]), path)
+    results = grade_notebook(path)
+    assert results["score"] == 0 and results["tests"] == [] and "--exercise" in results["output"]
