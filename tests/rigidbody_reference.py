@@ -147,15 +147,35 @@ def log_errors(log3, w):
     True
     """
     ours = log3(exactly_rounded_rotations(w))
-    errors = []
+    return np.array([float(representative_error([mp.mpf(float(c)) for c in out], v)) for out, v in zip(ours, w)])
+
+
+def representative_error(out, w):
+    """max |out - w| (mpmath, over the components), or to w - 2 pi w/|w| if that is nearer.
+
+    >>> float(representative_error([0.0, 0.0, -1.0], [0.0, 0.0, 1.0]))
+    2.0
+    >>> float(representative_error([0.0, 0.0, 1.0], [0.0, 0.0, 1.0 - 2 * np.pi])) < 1e-15
+    True
+    """
     with mp.workdps(DIGITS):
-        for out, v in zip(ours, w):
-            exact = [mp.mpf(float(c)) for c in v]
-            theta = mp.sqrt(sum(c * c for c in exact))
-            candidates = [exact]
-            if theta > 0:
-                candidates.append([c - 2 * mp.pi * c / theta for c in exact])
-            errors.append(min(
-                float(max(abs(mp.mpf(float(o)) - c) for o, c in zip(out, cand))) for cand in candidates
-            ))
-    return np.array(errors)
+        exact = [mp.mpf(float(c)) for c in w]
+        theta = mp.sqrt(sum(c * c for c in exact))
+        candidates = [exact] + ([[c - 2 * mp.pi * c / theta for c in exact]] if theta > 0 else [])
+        return min(max(abs(o - c) for o, c in zip(out, cand)) for cand in candidates)
+
+
+def rotation_vector_distance(a, b):
+    """max |a - b| over components, or to b's other representative b - 2 pi b/|b| if that is nearer.
+
+    Both name the same rotation; they are close to each other only when |b| is near pi, where
+    either sign of the answer is correct. (..., 3) arrays in float64.
+
+    >>> float(rotation_vector_distance(np.array([0.0, 0.0, -np.pi]), np.array([0.0, 0.0, np.pi])))
+    0.0
+    >>> float(rotation_vector_distance(np.array([0.0, 0.0, -1.0]), np.array([0.0, 0.0, 1.0])))
+    2.0
+    """
+    norm = np.linalg.norm(b, axis=-1, keepdims=True)
+    other = b - 2 * np.pi * b / np.where(norm > 0, norm, 1.0)
+    return np.minimum(np.abs(a - b).max(axis=-1), np.abs(a - other).max(axis=-1))

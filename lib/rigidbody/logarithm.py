@@ -75,7 +75,8 @@ def log3(R, tol=ROTATION_TOLERANCE, check=True):
     ValueError: R is not a rotation matrix: max |R^T R - I| is 3; expected at most 1e-06
     """
     R = as_matrices(R, "R")
-    w, reports = map_blocks(lambda r, out: _log_rows(r, out, check), R.reshape(-1, 9), 3)
+    with np.errstate(over="ignore", invalid="ignore"):  # entries far from [-1, 1] fail the check below
+        w, reports = map_blocks(lambda r, out: _log_rows(r, out, check), R.reshape(-1, 9), 3)
     if check and reports:
         deviation, det = np.array(reports).T
         if not (deviation.max() <= tol and det.min() > 0):  # written so that a NaN fails too

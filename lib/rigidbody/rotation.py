@@ -17,7 +17,8 @@ def orthogonality_error(R):
     array([0., 3.])
     """
     R = as_matrices(R, "R")
-    RtR = np.swapaxes(R, -1, -2) @ R
+    with np.errstate(over="ignore", invalid="ignore"):  # huge entries give inf or NaN: not a rotation
+        RtR = np.swapaxes(R, -1, -2) @ R
     return np.max(np.abs(RtR - np.eye(3)), axis=(-2, -1))
 
 
@@ -34,7 +35,8 @@ def is_rotation(R, tol=1e-9):
     array([ True, False])
     """
     R = as_matrices(R, "R")
-    ok = (orthogonality_error(R) <= tol) & (np.abs(np.linalg.det(R) - 1.0) <= tol)
+    with np.errstate(over="ignore", invalid="ignore"):
+        ok = (orthogonality_error(R) <= tol) & (np.abs(np.linalg.det(R) - 1.0) <= tol)
     return bool(ok) if ok.ndim == 0 else ok
 
 
@@ -51,13 +53,13 @@ def require_rotation(R, tol=ROTATION_TOLERANCE, name="R"):
     """
     R = as_matrices(R, name)
     err = orthogonality_error(R)
-    if err.size and err.max() > tol:
+    if err.size and not err.max() <= tol:  # NaN (from overflow) fails too
         where = _label(name, err)
         raise ValueError(
             f"{where} is not a rotation matrix: max |R^T R - I| is {err.max():.3g}; expected at most {tol:g}"
         )
     det = np.linalg.det(R)
-    if det.size and det.min() <= 0:
+    if det.size and not det.min() > 0:
         where = _label(name, -det)
         raise ValueError(f"{where} is not a rotation matrix: det R is {det.min():.3g} (a reflection); expected det R = +1")
 

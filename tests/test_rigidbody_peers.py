@@ -1,0 +1,100 @@
+"""rigidbody against two public implementations: scipy.spatial.transform.Rotation and
+modern_robotics (the code of Lynch & Park's book), on random and hard inputs. The last tests
+pin down where modern_robotics is wrong, and why."""
+
+import modern_robotics as mr
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from rigidbody import exp3, log3, vee
+from rigidbody_reference import (
+    exactly_rounded_rotations, hard_rotation_vectors, random_rotation_vectors, rotation_vector_distance,
+)
+
+RANDOM = random_rotation_vectors(10_000, seed=11)
+HARD = hard_rotation_vectors()
+AXIS = np.array([0.36, -0.48, 0.8])  # a unit axis with no zero component
+
+
+def mr_exp(w):
+    return mr.MatrixExp3(mr.VecToso3(w))
+
+
+def mr_log(R):
+    return vee(mr.MatrixLog3(R))
+
+
+# --- scipy --------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("w", [RANDOM, HARD, 5 * RANDOM[:1000]], ids=["random", "hard", "angles-past-pi"])
+def test_exp3_agrees_with_scipy(w):
+    assert np.abs(exp3(w) - Rotation.from_rotvec(w).as_matrix()).max() < 2e-15
+
+
+@pytest.mark.parametrize("w", [RANDOM, HARD], ids=["random", "hard"])
+def test_log3_agrees_with_scipy(w):
+    R = exp3(w)
+    assert rotation_vector_distance(log3(R), Rotation.from_matrix(R).as_rotvec()).max() < 2e-15
+
+
+def test_log3_agrees_with_scipy_on_noisy_rotations():
+    noisy = exp3(HARD) + 1e-10 * np.random.default_rng(12).uniform(-1, 1, size=(len(HARD), 3, 3))
+    assert rotation_vector_distance(log3(noisy), Rotation.from_matrix(noisy).as_rotvec()).max() < 1e-9
+
+
+# --- modern_robotics where it is right ----------------------------------------------------
+
+def test_exp3_agrees_with_modern_robotics_away_from_zero():
+    w = RANDOM[np.linalg.norm(RANDOM, axis=1) > 1e-6][:2000]
+    assert np.abs(exp3(w) - np.array([mr_exp(v) for v in w])).max() < 2e-15
+
+
+def test_log3_agrees_with_modern_robotics_in_the_middle_of_the_range():
+    theta = np.linalg.norm(RANDOM, axis=1)
+    w = RANDOM[(theta > 0.1) & (theta < np.pi - 0.1)][:2000]
+    R = exp3(w)
+    assert np.abs(log3(R) - np.array([mr_log(r) for r in R])).max() < 1e-12
+
+
+# --- modern_robotics where it is wrong ----------------------------------------------------
+
+def test_modern_robotics_log_loses_digits_near_pi():
+    """MatrixLog3 takes theta = arccos((tr R - 1)/2). Near pi, arccos has infinite slope:
+    at theta = pi - 1e-7 the trace is -1 + 1e-14, known only to ~1e-16 (2% of the distance
+    to -1), so theta is off by ~1e-9 and sin(theta) = 1e-7 is off by ~1%. MatrixLog3 divides
+    by that sin(theta), and its answer is off by ~3e-2; the same R rotated back is off by as
+    much. log3 (atan2 of the skew and trace parts) stays within 2e-15."""
+    w = (np.pi - 1e-7) * AXIS
+    R = exactly_rounded_rotations(w[None])[0]
+    theirs = mr_log(R)
+    assert np.abs(theirs - w).max() > 1e-3
+    assert np.abs(mr_exp(theirs) - R).max() > 1e-3
+    assert np.abs(log3(R) - w).max() < 2e-15
+
+
+@pytest.mark.parametrize("gap", [1e-8, 1e-10, 1e-12])
+def test_modern_robotics_log_flips_the_axis_near_pi(gap):
+    """From theta = pi - 1e-8 on, (tr R - 1)/2 rounds to exactly -1 and MatrixLog3 takes its
+    theta = pi branch: it returns pi * omega with omega from the third column of R, whose
+    formula makes omega_z >= 0 always. For an axis with omega_z < 0 the result points the
+    wrong way: |w_mr - w| ~ 2 pi, and its angle is pi, not pi - gap."""
+    w = (np.pi - gap) * AXIS * [1, 1, -1]
+    R = exactly_rounded_rotations(w[None])[0]
+    theirs = mr_log(R)
+    assert (np.trace(R) - 1) / 2 <= -1
+    assert np.linalg.norm(theirs) == pytest.approx(np.pi, abs=1e-15)
+    assert theirs @ w < 0 and np.abs(theirs - w).max() > 5
+    assert np.abs(log3(R) - w).max() < 2e-15
+
+
+def test_modern_robotics_ignores_small_rotations():
+    """MatrixExp3 returns I when |w| < 1e-6 (NearZero), and MatrixLog3 returns 0 when
+    (tr R - 1)/2 rounds to 1, i.e. for theta below ~1e-8: a rotation of 1e-7 (or 1e-8) is lost
+    entirely, a 100% relative error; rigidbody keeps it to full relative precision."""
+    w = 1e-7 * AXIS
+    assert np.array_equal(mr_exp(w), np.eye(3))
+    assert np.allclose(vee(exp3(w) - exp3(w).T) / 2, np.sin(1e-7) * AXIS, rtol=1e-15, atol=0)
+    R = exactly_rounded_rotations((1e-8 * AXIS)[None])[0]
+    assert np.array_equal(mr_log(R), np.zeros(3))
+    assert np.allclose(log3(R), 1e-8 * AXIS, rtol=1e-8, atol=0)

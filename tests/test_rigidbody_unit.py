@@ -1,0 +1,296 @@
+"""Unit tests of rigidbody: known values, hard inputs (theta near 0 and pi, coordinate axes,
+noise, traces just outside [-1, 3]), batch shapes, angular velocity and the matrix series."""
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+from rigidbody import (
+    axis_angle, body_angular_velocity, exp3, expm_series, is_rotation, log3, rot, skew,
+    spatial_angular_velocity, vee,
+)
+from rigidbody.exponential import rodrigues_coefficients, unit_axis
+from rigidbody.rotation import orthogonality_error
+from rigidbody_reference import hard_rotation_vectors, random_rotation_vectors, rotation_vector_distance
+
+E = np.eye(3)
+SMALL_ANGLES = (1e-300, 1e-12, 1e-8, 1e-4)
+NEAR_PI = (np.pi - 1e-4, np.pi - 1e-6, np.pi - 1e-8, np.pi - 1e-10, np.pi - 1e-12)
+
+
+def rot_z(theta):
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+# --- skew and vee -------------------------------------------------------------------------
+
+def test_skew_of_basis_vectors_are_the_generators():
+    assert np.array_equal(skew([1, 0, 0]), [[0, 0, 0], [0, 0, -1], [0, 1, 0]])
+    assert np.array_equal(skew([0, 1, 0]), [[0, 0, 1], [0, 0, 0], [-1, 0, 0]])
+    assert np.array_equal(skew([0, 0, 1]), [[0, -1, 0], [1, 0, 0], [0, 0, 0]])
+
+
+@pytest.mark.parametrize("batch", [(), (0,), (5,), (2, 3), (0, 4)])
+def test_skew_and_vee_keep_batch_shapes(batch):
+    w = np.random.default_rng(1).normal(size=batch + (3,))
+    W = skew(w)
+    assert W.shape == batch + (3, 3)
+    assert np.array_equal(vee(W), w)
+
+
+def test_vee_uses_the_skew_part_within_tolerance():
+    W = skew([1.0, 2.0, 3.0]) + 1e-12 * np.ones((3, 3))
+    assert np.allclose(vee(W), [1.0, 2.0, 3.0], atol=1e-15, rtol=0)
+
+
+# --- is_rotation --------------------------------------------------------------------------
+
+def test_is_rotation_on_single_matrices():
+    assert is_rotation(rot_z(0.3)) is True
+    assert is_rotation(np.diag([1.0, -1.0, -1.0])) is True
+    assert is_rotation(np.diag([1.0, 1.0, -1.0])) is False  # a reflection
+    assert is_rotation(2 * E) is False
+    assert is_rotation(rot_z(0.3) + 1e-10) is True
+    assert is_rotation(rot_z(0.3) + 1e-10, tol=1e-12) is False
+
+
+@pytest.mark.parametrize("batch", [(0,), (4,), (2, 3)])
+def test_is_rotation_on_batches(batch):
+    w = np.random.default_rng(2).normal(size=batch + (3,))
+    R = exp3(w)
+    ok = is_rotation(R)
+    assert ok.shape == batch and ok.dtype == bool and ok.all()
+    if R.size:
+        R[(0,) * len(batch)] *= -1.0
+        bad = is_rotation(R)
+        assert not bad[(0,) * len(batch)] and bad.sum() == bad.size - 1
+
+
+def test_orthogonality_error_measures_the_distance_from_orthogonal():
+    assert orthogonality_error(rot_z(1.0)) < 1e-15
+    assert orthogonality_error(np.diag([1.0, 1.0, 1.5])) == pytest.approx(1.25)
+
+
+# --- exp3, rot, axis_angle ----------------------------------------------------------------
+
+@pytest.mark.parametrize("theta", [0.0, 0.1, np.pi / 2, 2.0, np.pi, 4.0, -1.0, 100.0])
+def test_rotation_about_z_matches_the_closed_form(theta):
+    assert np.allclose(exp3([0.0, 0.0, theta]), rot_z(theta), atol=1e-14, rtol=0)
+    assert np.allclose(rot([0, 0, 3], theta), rot_z(theta), atol=1e-14, rtol=0)
+
+
+def test_coordinate_axes_at_pi_are_exact_diagonals():
+    for i in range(3):
+        expected = -E.copy()
+        expected[i, i] = 1.0
+        w = np.zeros(3)
+        w[i] = np.pi
+        assert np.abs(exp3(w) - expected).max() < 2.5e-16
+
+
+@pytest.mark.parametrize("theta", SMALL_ANGLES)
+def test_small_angles_keep_their_first_order_term(theta):
+    axis = np.array([0.36, -0.48, 0.8])
+    R = exp3(theta * axis)
+    W = skew(theta * axis)
+    third_order = theta**3 / 6
+    assert np.abs(R - (E + W + 0.5 * W @ W)).max() <= third_order + 2.3e-16
+    assert np.allclose(vee((R - R.T) / 2), np.sin(theta) * axis, rtol=1e-15, atol=0)
+
+
+def test_exp3_of_zero_is_the_identity_exactly():
+    assert np.array_equal(exp3(np.zeros(3)), E)
+
+
+def test_exp3_of_huge_vectors_reduces_the_angle():
+    """Past |w| ~ 1e154, |w|^2 overflows; the angle is reduced modulo 4 pi instead of giving NaN."""
+    R = exp3([1e200, 0.0, 0.0])
+    assert np.allclose(R, [[1, 0, 0], [0, np.cos(1e200), -np.sin(1e200)], [0, np.sin(1e200), np.cos(1e200)]], atol=1e-15)
+    assert is_rotation(exp3([3e300, -3e300, 1e300]))
+
+
+def test_exp3_of_a_tiny_vector_below_underflow_is_first_order():
+    R = exp3([0.0, 0.0, 1e-170])
+    assert R[1, 0] == 1e-170 and R[0, 1] == -1e-170 and R[0, 0] == 1.0
+
+
+def test_rodrigues_coefficients_have_the_right_limits_and_values():
+    theta = np.array([0.0, 1e-10, 0.5, np.pi])
+    A, B = rodrigues_coefficients(theta**2)
+    assert np.array_equal(A[:2], [1.0, 1.0]) and np.array_equal(B[:2], [0.5, 0.5])
+    assert np.allclose(A[2:], np.sin(theta[2:]) / theta[2:], rtol=1e-15)
+    assert np.allclose(B[2:], (1 - np.cos(theta[2:])) / theta[2:] ** 2, rtol=1e-15)
+
+
+@pytest.mark.parametrize("batch", [(), (0,), (7,), (2, 3), (3, 0, 2)])
+def test_exp3_and_log3_keep_batch_shapes(batch):
+    w = random_rotation_vectors(int(np.prod(batch)), seed=4).reshape(batch + (3,))
+    R = exp3(w)
+    assert R.shape == batch + (3, 3)
+    assert log3(R).shape == batch + (3,)
+    assert np.allclose(log3(R), w, atol=1e-13, rtol=0)
+
+
+def test_exp3_of_a_batch_equals_exp3_of_each_item():
+    w = np.concatenate([hard_rotation_vectors(), random_rotation_vectors(20_000, seed=5)])  # several blocks
+    R = exp3(w)
+    for i in (0, 17, 8191, 8192, 16385, len(w) - 1):
+        assert np.array_equal(R[i], exp3(w[i]))
+
+
+def test_exp3_accepts_non_contiguous_input():
+    w = random_rotation_vectors(10, seed=6)
+    assert np.array_equal(exp3(w.T.copy().T[::2]), exp3(w[::2]))
+
+
+def test_rot_normalizes_and_broadcasts():
+    axes = np.array([[0.0, 0.0, 2.0], [0.0, 0.0, 1e-200], [0.0, 0.0, 1e300]])
+    assert np.allclose(rot(axes, np.pi / 2), np.broadcast_to(rot_z(np.pi / 2), (3, 3, 3)), atol=1e-15)
+    thetas = np.array([0.0, 1.0, 2.0])
+    assert np.allclose(rot([0, 0, 1], thetas), [rot_z(t) for t in thetas], atol=1e-15)
+
+
+def test_unit_axis_handles_extreme_magnitudes():
+    assert np.array_equal(unit_axis([0.0, 3e-320, 0.0]), [0.0, 1.0, 0.0])
+    assert np.allclose(unit_axis([1e308, 1e308, 0.0]), [2**-0.5, 2**-0.5, 0.0], rtol=1e-15)
+
+
+def test_axis_angle_splits_and_reproduces_exp3():
+    w = np.concatenate([hard_rotation_vectors(), [[0.0, 0.0, 0.0]]])
+    omega_hat, theta = axis_angle(w)
+    assert np.allclose(np.linalg.norm(omega_hat, axis=1), 1.0, rtol=1e-15)
+    assert np.allclose(omega_hat * theta[:, None], w, atol=1e-15, rtol=0)
+    assert np.array_equal(omega_hat[-1], [1.0, 0.0, 0.0]) and theta[-1] == 0.0
+    assert np.allclose(rot(omega_hat, theta), exp3(w), atol=2e-15, rtol=0)
+
+
+# --- log3 ---------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("theta", SMALL_ANGLES + (0.5, np.pi / 2, 2.0) + NEAR_PI)
+@pytest.mark.parametrize("axis", [[1, 0, 0], [0, -1, 0], [0, 0, 1], [0.36, -0.48, 0.8], [1, 1e-8, 0]])
+def test_log3_recovers_the_rotation_vector(theta, axis):
+    w = theta * unit_axis(axis)
+    assert np.abs(log3(exp3(w)) - w).max() < 2e-15
+
+
+@pytest.mark.parametrize("axis", [[1, 0, 0], [0, 1, 0], [0, 0, -1], [0.36, -0.48, -0.8]])
+def test_log3_at_pi_returns_either_sign(axis):
+    w = np.pi * unit_axis(axis)
+    out = log3(exp3(w))
+    assert np.linalg.norm(out) == pytest.approx(np.pi, abs=1e-15)
+    assert min(np.abs(out - w).max(), np.abs(out + w).max()) < 1e-15
+
+
+def test_log3_at_pi_of_the_exact_diagonals():
+    for i in range(3):
+        R = -E.copy()
+        R[i, i] = 1.0
+        expected = np.zeros(3)
+        expected[i] = np.pi
+        assert np.array_equal(np.abs(log3(R)), expected)
+
+
+def test_log3_with_traces_rounded_outside_the_interval():
+    ulp = np.finfo(float).eps
+    above = np.diag([1.0 + ulp, 1.0 + ulp, 1.0])  # tr R = 3 + 4.4e-16 > 3
+    assert np.trace(above) > 3 and np.array_equal(log3(above), np.zeros(3))
+    below = np.diag([1.0, -1.0 - ulp, -1.0 - ulp])  # tr R < -1
+    assert np.trace(below) < -1
+    assert np.allclose(np.abs(log3(below)), [np.pi, 0.0, 0.0], atol=1e-15, rtol=0)
+    near_pi = exp3([0.0, 0.0, np.pi - 1e-9])  # (tr R - 1)/2 rounds to -1 exactly
+    assert (np.trace(near_pi) - 1) / 2 == -1.0
+    assert np.abs(log3(near_pi) - [0.0, 0.0, np.pi - 1e-9]).max() < 1e-15
+
+
+@pytest.mark.parametrize("theta", (0.0,) + SMALL_ANGLES + (1.0, 2.5) + NEAR_PI + (np.pi,))
+def test_log3_of_noisy_rotations_is_finite_and_close(theta):
+    """With 1e-10 noise on R, log3 is within ~1e-10 of the clean answer (near pi: of one of its
+    two representatives, since noise of 1e-10 cannot fix the sign of an angle within 1e-10 of pi)."""
+    rng = np.random.default_rng(7)
+    axes = rng.normal(size=(50, 3))
+    w = theta * axes / np.linalg.norm(axes, axis=1, keepdims=True)
+    noisy = exp3(w) + 1e-10 * rng.uniform(-1, 1, size=(50, 3, 3))
+    out = log3(noisy)
+    assert np.isfinite(out).all()
+    assert rotation_vector_distance(out, w).max() < 1e-9
+
+
+def test_log3_never_returns_nan_on_hard_inputs():
+    w = hard_rotation_vectors()
+    assert np.isfinite(log3(exp3(w))).all()
+    assert np.isfinite(log3(exp3(w), check=False)).all()
+
+
+def test_log3_angle_never_exceeds_pi():
+    w = random_rotation_vectors(2000, seed=8) * 3.0  # angles up to 3 pi
+    out = log3(exp3(w))
+    assert np.linalg.norm(out, axis=1).max() <= np.pi + 1e-15
+    assert np.allclose(exp3(out), exp3(w), atol=1e-14, rtol=0)
+
+
+def test_log3_check_false_gives_the_same_answer_on_rotations():
+    R = exp3(np.concatenate([hard_rotation_vectors(), random_rotation_vectors(100, seed=9)]))
+    assert np.array_equal(log3(R, check=False), log3(R))
+
+
+def test_log3_tolerance_is_adjustable():
+    R = exp3([0.1, 0.2, 0.3]) + 1e-4
+    assert np.isfinite(log3(R, tol=1e-3)).all()
+
+
+# --- angular velocity ---------------------------------------------------------------------
+
+A_RATE, B_RATE = np.array([0.3, -0.2, 0.9]), np.array([1.1, 0.4, -0.5])
+
+
+def trajectory(t):
+    """R(t) = exp([a] t) exp([b] t): [omega_s] = [a] + [exp([a] t) b], omega_b = exp(-[b] t) a + b."""
+    t = np.asarray(t, dtype=float)[..., None]
+    return exp3(A_RATE * t) @ exp3(B_RATE * t)
+
+
+def central_difference(t, h=1e-5):
+    return (trajectory(t + h) - trajectory(t - h)) / (2 * h)
+
+
+@pytest.mark.parametrize("t", [0.0, 0.7, 2.0])
+def test_spatial_and_body_angular_velocity_against_finite_differences(t):
+    R, Rdot = trajectory(t), central_difference(t)
+    omega_s = A_RATE + exp3(A_RATE * t) @ B_RATE
+    omega_b = exp3(-B_RATE * t) @ A_RATE + B_RATE
+    assert np.allclose(spatial_angular_velocity(R, Rdot), omega_s, atol=1e-8, rtol=0)
+    assert np.allclose(body_angular_velocity(R, Rdot), omega_b, atol=1e-8, rtol=0)
+
+
+def test_angular_velocities_on_a_batch_are_related_by_R():
+    t = np.linspace(0.0, 3.0, 12).reshape(3, 4)
+    R, Rdot = trajectory(t), central_difference(t)
+    omega_s, omega_b = spatial_angular_velocity(R, Rdot), body_angular_velocity(R, Rdot)
+    assert omega_s.shape == omega_b.shape == (3, 4, 3)
+    assert np.allclose(np.einsum("...ij,...j->...i", R, omega_b), omega_s, atol=1e-12)
+    assert spatial_angular_velocity(np.zeros((0, 3, 3)), np.zeros((0, 3, 3))).shape == (0, 3)
+
+
+# --- the matrix series --------------------------------------------------------------------
+
+def test_expm_series_converges_to_exp3_for_skew_matrices():
+    for w in hard_rotation_vectors()[::7]:
+        errors = [np.abs(expm_series(skew(w), n) - exp3(w)).max() for n in (5, 10, 20, 30)]
+        assert errors[-1] < 1e-14
+        assert all(a >= b for a, b in zip(errors, errors[1:]))
+
+
+def test_expm_series_converges_to_scipy_expm_for_a_general_matrix():
+    A = np.random.default_rng(10).normal(size=(4, 4)) / 2
+    assert np.allclose(expm_series(A, 40), scipy.linalg.expm(A), atol=1e-13, rtol=1e-13)
+    batch = np.stack([A, 2 * A])
+    assert np.allclose(expm_series(batch, 60), scipy.linalg.expm(batch), rtol=1e-12)
+
+
+def test_expm_series_first_terms():
+    A = np.array([[1.0, 2.0], [3.0, 4.0]])
+    assert np.array_equal(expm_series(A, 1), np.eye(2))
+    assert np.array_equal(expm_series(A, 2), np.eye(2) + A)
+    assert np.allclose(expm_series(A, 3), np.eye(2) + A + A @ A / 2)
+
