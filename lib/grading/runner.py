@@ -1,8 +1,9 @@
 """The child process that runs a student's code for one question. Run as a script, never imported.
 
-Started with ``python -I -S`` (no site: faster), it adds the parent's library folders to
-sys.path itself. It imports only the standard library and numpy (plus the modules the submission imports, from an
-allow-list, before the sandbox closes). It reads one JSON request on stdin, confines itself
+A small fork server, started with ``python -I -S`` (no site), adds the parent's library folders
+to sys.path, imports numpy once and forks one child per question. A child imports only the
+standard library and numpy (plus the modules the submission imports, from an
+allow-list, before the sandbox closes). It gets one JSON request, confines itself
 (resource limits; when started as root: chroot into an empty directory and an unprivileged uid),
 runs the needed statements, calls the function on each case's inputs and writes one JSON line
 prefixed by the per-run token to its original stdout. It never sees expected values.
@@ -16,7 +17,7 @@ import resource
 import sys
 import traceback
 
-np = None  # numpy, imported in main() once sys.path holds the parent's library folders
+np = None  # numpy, imported in serve() once sys.path holds the parent's library folders
 
 #: Packages a submission may import; they are imported before the sandbox closes (chroot hides the disk).
 ALLOWED_PACKAGES = ("numpy", "math", "cmath", "functools", "itertools", "collections", "operator", "fractions",
@@ -118,14 +119,9 @@ def run(request):
     return {"problems": problems, "missing": False, "results": results}
 
 
-def main():
-    request = json.loads(sys.stdin.read())
-    sys.stdin.close()
+def answer(request):
+    """Confine this process, run the submission for one question, write the token-framed reply to stdout."""
     out = os.fdopen(os.dup(1), "w")
-    sys.path.extend(request["path"])
-    global np
-    import numpy as np
-
     preimport(request["preimport"])
     confine(request["sandbox"])
     reply = run(request)
@@ -133,5 +129,42 @@ def main():
     out.flush()
 
 
+def child(job):
+    """In a fresh fork: stdin from /dev/null, stdout and stderr to the parent's files, then answer."""
+    try:
+        null = os.open(os.devnull, os.O_RDONLY)
+        for fd, path in ((1, job["stdout"]), (2, job["stderr"])):
+            os.dup2(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600), fd)
+        os.dup2(null, 0)
+        os.closerange(3, 4096)
+        answer(job["request"])
+        sys.stdout.flush()
+    finally:
+        os._exit(0)
+
+
+def serve():
+    """The fork server: load numpy once, then fork one child per job line read on stdin.
+
+    For each job it writes the child's pid, then (when the child is gone) its exit code.
+    """
+    global np
+    setup = json.loads(sys.stdin.readline())
+    sys.path.extend(setup["path"])
+    import numpy as np
+
+    for line in sys.stdin:
+        job = json.loads(line)
+        sys.stdout.flush()
+        pid = os.fork()
+        if pid == 0:
+            child(job)
+        sys.stdout.write(f"{pid}\n")
+        sys.stdout.flush()
+        _, status = os.waitpid(pid, 0)
+        sys.stdout.write(f"{os.waitstatus_to_exitcode(status)}\n")
+        sys.stdout.flush()
+
+
 if __name__ == "__main__":
-    main()
+    serve()

@@ -1,21 +1,25 @@
 """Running one question of a submission in a confined child process (the parent's side).
 
-The child is ``python -I -S runner.py`` with a minimal environment; it gets the statements, the
-target name and the cases' inputs as JSON on stdin, and its answer is the last stdout line
-that starts with a random per-run token. Limits: CPU seconds and a wall-clock timeout, address
+Children are forked by a fork server, ``python -I -S runner.py`` with a minimal environment
+(numpy imported once); each gets the statements, the target name and the cases' inputs as
+JSON, and its answer is the last line of its stdout file that starts with a random per-run token. Limits: CPU seconds and a wall-clock timeout, address
 space, output size, no new processes; as root also chroot into an empty directory and a
 fresh unprivileged uid, so the repository (solutions, specs, the grader) is out of its reach.
 """
 
+import atexit
 import importlib.util
 import itertools
 import json
 import os
+import queue
 import secrets
+import select
 import signal
 import subprocess
 import sys
 import tempfile
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -113,28 +117,100 @@ def parse_reply(text, token, n_cases):
     return Run(results, problems, bool(reply.get("missing")))
 
 
+class ForkServer:
+    """A running ``runner.py``: it forks one child per question, so numpy is imported only once."""
+
+    def __init__(self):
+        self.proc = subprocess.Popen([sys.executable, "-I", "-S", str(RUNNER)], stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, env=child_env(), cwd="/",
+                                     close_fds=True, bufsize=0)
+        self.pending = b""
+        self.send({"path": library_path()})
+
+    def send(self, message):
+        data = (json.dumps(message) + "\n").encode()
+        while data:
+            data = data[os.write(self.proc.stdin.fileno(), data):]
+
+    def receive(self, timeout=None):
+        """The next line from the server as an int; None on timeout; EOFError if the server is gone."""
+        deadline = None if timeout is None else time.monotonic() + timeout
+        fd = self.proc.stdout.fileno()
+        while b"\n" not in self.pending:
+            wait = None if deadline is None else max(0.0, deadline - time.monotonic())
+            if not select.select([fd], [], [], wait)[0]:
+                return None
+            chunk = os.read(fd, 4096)
+            if not chunk:
+                raise EOFError("the fork server stopped")
+            self.pending += chunk
+        line, self.pending = self.pending.split(b"\n", 1)
+        return int(line)
+
+    def run(self, job, wall_seconds):
+        """Fork a child for ``job``, wait at most ``wall_seconds``; (exit code, timed out)."""
+        self.send(job)
+        pid = self.receive()
+        code = self.receive(wall_seconds)
+        if code is not None:
+            return code, False
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        return self.receive(), True
+
+    def close(self):
+        self.proc.stdin.close()
+        self.proc.wait()
+
+
+_idle = queue.SimpleQueue()
+_servers = []
+
+
+def acquire():
+    try:
+        return _idle.get_nowait()
+    except queue.Empty:
+        server = ForkServer()
+        _servers.append(server)
+        return server
+
+
+@atexit.register
+def close_servers():
+    for server in _servers:
+        try:
+            server.close()
+        except OSError:
+            pass
+
+
 def run_question(statements, target, kind, cases, preimport, limits=None):
     """Run ``target`` (a function on each case's args, or a value) in a confined child; a Run."""
     limits = limits or Limits()
     token = secrets.token_hex(16)
     with tempfile.TemporaryDirectory(prefix="grading-") as workdir:
         request = {"token": token, "statements": statements, "target": target, "kind": kind, "cases": cases,
-                   "preimport": preimport, "path": library_path(), "sandbox": sandbox_settings(workdir, limits)}
-        out_path, err_path = os.path.join(workdir, "stdout"), os.path.join(workdir, "stderr")
-        with open(out_path, "wb") as out, open(err_path, "wb") as err:
-            proc = subprocess.Popen([sys.executable, "-I", "-S", str(RUNNER)], stdin=subprocess.PIPE, stdout=out,
-                                    stderr=err, env=child_env(), cwd=workdir, close_fds=True)
-            try:
-                proc.communicate(json.dumps(request).encode(), timeout=limits.wall_seconds)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
-                return Run(failure=f"stopped: it ran longer than the time limit of {limits.wall_seconds} s (an endless loop?)")
-            except BrokenPipeError:
-                proc.wait()
-        with open(out_path, "rb") as f:
-            text = f.read(OUTPUT_BYTES).decode("utf-8", errors="replace")
+                   "preimport": preimport, "sandbox": sandbox_settings(workdir, limits)}
+        out_path = os.path.join(workdir, "stdout")
+        job = {"request": request, "stdout": out_path, "stderr": os.path.join(workdir, "stderr")}
+        server = acquire()
+        try:
+            code, timed_out = server.run(job, limits.wall_seconds)
+        except (OSError, EOFError, ValueError):
+            _servers.remove(server)
+            return Run(failure="the grader's child process could not be run (the fork server stopped)")
+        _idle.put(server)
+        if timed_out:
+            return Run(failure=f"stopped: it ran longer than the time limit of {limits.wall_seconds} s (an endless loop?)")
+        try:
+            with open(out_path, "rb") as f:
+                text = f.read(OUTPUT_BYTES).decode("utf-8", errors="replace")
+        except OSError:
+            text = ""
     reply = parse_reply(text, token, len(cases))
     if reply is not None:
         return reply
-    return Run(failure=describe_exit(proc.returncode, limits))
+    return Run(failure=describe_exit(code, limits))
