@@ -122,3 +122,17 @@ def animation_html(animation, name):
     for random_id in set(re.findall(r"_anim_img([0-9a-f]{32})", html)):
         html = html.replace(random_id, name)
     return html
+
+
+def clear_drawings(ax):
+    """Remove every arrow, label and line drawn on ``ax``, keeping its limits and labels: one animation frame.
+
+    >>> ax = axes3d()
+    >>> arrows = draw_frame(ax)
+    >>> clear_drawings(ax)
+    >>> len(ax.collections) + len(ax.texts) + len(ax.lines)
+    0
+    >>> plt.close("all")
+    """
+    for artist in list(ax.collections) + list(ax.texts) + list(ax.lines):
+        artist.remove()
