@@ -24,11 +24,23 @@ _TINY_ANGLE = 1e-300
 
 
 def _half_angle_terms(theta):
-    """sin(theta/2)/theta and cos(theta/2) for theta >= 0, from tau = tan(theta/4)."""
-    theta = np.maximum(theta, _TINY_ANGLE)
-    tau = np.tan(0.25 * theta)
-    denominator = 1.0 + tau * tau
-    return 2.0 * tau / denominator / theta, (1.0 - tau) * (1.0 + tau) / denominator
+    """sin(theta/2)/theta and cos(theta/2) for theta >= 0, from tau = tan(theta/4).
+
+    Overwrites ``theta`` (a float array) to save temporaries; exp3 calls this on every block.
+    """
+    np.maximum(theta, _TINY_ANGLE, out=theta)
+    tau = np.multiply(theta, 0.25)
+    np.tan(tau, out=tau)
+    denominator = tau * tau
+    denominator += 1.0
+    sin_half = np.multiply(tau, 2.0)
+    sin_half /= denominator
+    sin_half /= theta
+    cos_half = np.subtract(1.0, tau, out=theta)
+    tau += 1.0
+    cos_half *= tau
+    cos_half /= denominator
+    return sin_half, cos_half
 
 
 def rodrigues_coefficients(theta_sq):
@@ -41,29 +53,37 @@ def rodrigues_coefficients(theta_sq):
     >>> bool(np.allclose(a, [1.0, 0.0])), bool(np.allclose(b, [0.5, 2 / np.pi**2]))
     (True, True)
     """
-    s, c = _half_angle_terms(np.sqrt(np.asarray(theta_sq, dtype=float)))
-    return 2.0 * s * c, 2.0 * s * s
+    theta_sq = np.asarray(theta_sq, dtype=float)
+    s, c = _half_angle_terms(np.sqrt(theta_sq.reshape(-1)))
+    return (2.0 * s * c).reshape(theta_sq.shape), (2.0 * s * s).reshape(theta_sq.shape)
 
 
 def _exp_rows(w, R):
     """Kernel of exp3 on one block: w is (3, m) (overwritten), R receives the 9 entries (9, m)."""
-    x, y, z = w
-    theta_sq = x * x + y * y + z * z
-    if not np.isfinite(theta_sq).all():
-        _reduce_large_angles(w, theta_sq)
-        theta_sq = x * x + y * y + z * z
-    s, q0 = _half_angle_terms(np.sqrt(theta_sq))
-    qx, qy, qz = s * x, s * y, s * z
-    xx, yy, zz, q00 = qx * qx, qy * qy, qz * qz, q0 * q0
-    np.subtract(q00 + xx, yy + zz, out=R[0])
-    np.subtract(q00 + yy, xx + zz, out=R[4])
-    np.subtract(q00 + zz, xx + yy, out=R[8])
+    squares = w * w
+    theta = squares[0] + squares[1]
+    theta += squares[2]
+    if not theta.max() < np.inf:  # |w|^2 overflowed
+        _reduce_large_angles(w, theta)
+        np.multiply(w, w, out=squares)
+        np.add(squares[0], squares[1], out=theta)
+        theta += squares[2]
+    np.sqrt(theta, out=theta)
+    s, q0 = _half_angle_terms(theta)
+    q = np.multiply(w, s, out=w)
+    xx, yy, zz = np.multiply(q, q, out=squares)
+    q00 = q0 * q0
+    for i, (ii, jj, kk) in enumerate(((xx, yy, zz), (yy, xx, zz), (zz, xx, yy))):
+        np.add(q00, ii, out=R[4 * i])
+        R[4 * i] -= np.add(jj, kk, out=s)
+    qx, qy, qz = q
+    q0 += q0
     for upper, lower, qi, qj, qk in ((1, 3, qx, qy, qz), (5, 7, qy, qz, qx), (6, 2, qz, qx, qy)):
-        product, turn = qi * qj, q0 * qk
+        product = qi * qj
+        product += product
+        turn = np.multiply(q0, qk, out=s)
         np.subtract(product, turn, out=R[upper])
         np.add(product, turn, out=R[lower])
-        R[upper] *= 2.0
-        R[lower] *= 2.0
 
 
 def _reduce_large_angles(w, theta_sq):
