@@ -123,22 +123,6 @@ def expm_series(A, n_terms, t=1):
     return total
 
 
-def simplify_entries(M):
-    """Each entry expanded and then trigsimp'ed: a cheap simplification for trigonometric matrices.
-
-    Much faster than ``sympy.simplify`` on the matrices of rotations and their derivatives.
-
-    >>> a = sp.symbols("a")
-    >>> R = rotation_zyx(a, 0, 0)
-    >>> simplify_entries(R.T * R)
-    Matrix([
-    [1, 0, 0],
-    [0, 1, 0],
-    [0, 0, 1]])
-    """
-    return sp.Matrix(M).applyfunc(lambda entry: sp.trigsimp(sp.expand(entry)))
-
-
 def reduce_trig(expr, angles):
     """Normal form of a polynomial in sin and cos of independent ``angles``, modulo sin^2 + cos^2 = 1.
 
