@@ -17,6 +17,7 @@ from tests.rigidbody_reference import exp_errors, hard_rotation_vectors, log_err
 N = 10**6
 N_LOOP = 10**4
 REPEATS = 7
+REPEATS_FAST = 15  # exp3 and scipy's exp take ~60 ms each: more runs, for a steadier best time
 TARGET = 1.5
 N_ACCURACY = 2000
 
@@ -43,15 +44,15 @@ def mr_log_loop(R):
 def main():
     print(
         f"numpy {np.__version__}, scipy {scipy.__version__}, modern_robotics {version('modern_robotics')},"
-        f" Python {platform.python_version()}, {os.cpu_count()} CPUs; best of {REPEATS} runs, interleaved"
+        f" Python {platform.python_version()}, {os.cpu_count()} CPUs; wall time (perf_counter), best of"
+        f" {REPEATS_FAST} runs (exp) or {REPEATS} (log), the functions compared taking turns"
     )
     w = Rotation.random(N, rng=np.random.default_rng(0)).as_rotvec()
     R = exp3(w)
     print(f"inputs: {N:,} rotation vectors w of rotations uniform on SO(3) (seed 0), and R = exp3(w)")
 
-    t = best_times({
-        "exp3": lambda: exp3(w),
-        "scipy exp": lambda: Rotation.from_rotvec(w).as_matrix(),
+    t = best_times({"exp3": lambda: exp3(w), "scipy exp": lambda: Rotation.from_rotvec(w).as_matrix()}, REPEATS_FAST)
+    t |= best_times({
         "log3": lambda: log3(R),
         "log3 unchecked": lambda: log3(R, check=False),
         "scipy log": lambda: Rotation.from_matrix(R).as_rotvec(),

@@ -80,13 +80,13 @@ def test_rotation_about_z_matches_the_closed_form(theta):
     assert np.allclose(rot([0, 0, 3], theta), rot_z(theta), atol=1e-14, rtol=0)
 
 
-def test_coordinate_axes_at_pi_are_exact_diagonals():
-    for i in range(3):
-        expected = -E.copy()
-        expected[i, i] = 1.0
-        w = np.zeros(3)
-        w[i] = np.pi
-        assert np.abs(exp3(w) - expected).max() < 2.5e-16
+#: Half turns about the coordinate axes: (pi e_i, the diagonal matrix 2 e_i e_i^T - I).
+HALF_TURNS = [(np.pi * E[i], 2 * np.outer(E[i], E[i]) - E) for i in range(3)]
+
+
+@pytest.mark.parametrize("w, R", HALF_TURNS)
+def test_coordinate_axes_at_pi_are_exact_diagonals(w, R):
+    assert np.abs(exp3(w) - R).max() < 2.5e-16
 
 
 @pytest.mark.parametrize("theta", SMALL_ANGLES)
@@ -182,13 +182,9 @@ def test_log3_at_pi_returns_either_sign(axis):
     assert min(np.abs(out - w).max(), np.abs(out + w).max()) < 1e-15
 
 
-def test_log3_at_pi_of_the_exact_diagonals():
-    for i in range(3):
-        R = -E.copy()
-        R[i, i] = 1.0
-        expected = np.zeros(3)
-        expected[i] = np.pi
-        assert np.array_equal(np.abs(log3(R)), expected)
+@pytest.mark.parametrize("w, R", HALF_TURNS)
+def test_log3_at_pi_of_the_exact_diagonals(w, R):
+    assert np.array_equal(np.abs(log3(R)), w)
 
 
 def test_log3_with_traces_rounded_outside_the_interval():
