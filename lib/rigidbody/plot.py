@@ -102,14 +102,16 @@ def animation_html(animation, name):
     """The animation as self-contained HTML that plays without a kernel (matplotlib's ``to_jshtml``).
 
     matplotlib names the player's elements with a random id; here it becomes ``name`` (letters,
-    digits, underscores), so the same animation always gives the same page.
+    digits, underscores), so the same animation always gives the same page. matplotlib also links
+    a Font Awesome stylesheet from a CDN for the player's icons; it is dropped, since the book's
+    theme ships Font Awesome and a page must load nothing from the network.
 
     >>> from matplotlib.animation import FuncAnimation
     >>> fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
     >>> anim = FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=2)
     >>> html = animation_html(anim, "demo")
-    >>> "animdemo" in html, html == animation_html(anim, "demo")
-    (True, True)
+    >>> "animdemo" in html, html == animation_html(anim, "demo"), "https://" in html
+    (True, True, False)
     >>> plt.close(fig)
     >>> animation_html(anim, "not valid")
     Traceback (most recent call last):
@@ -119,6 +121,7 @@ def animation_html(animation, name):
     if not re.fullmatch(r"[A-Za-z0-9_]+", str(name)):
         raise ValueError(f"name must be letters, digits or underscores; got {name!r}")
     html = animation.to_jshtml(default_mode="loop")
+    html = re.sub(r'<link rel="stylesheet"\s+href="https://[^"]*font-awesome[^"]*">', "", html)
     for random_id in set(re.findall(r"_anim_img([0-9a-f]{32})", html)):
         html = html.replace(random_id, name)
     return html
