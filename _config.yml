@@ -37,9 +37,11 @@ launch_buttons:
   thebe: false
 
 sphinx:
-  # _ext/notebook_download.py: the ".ipynb" entry in each chapter's download menu
+  # The book's own extensions, in _ext/: notebook_download adds the ".ipynb" entry to each
+  # chapter's download menu; parallel_execution runs the notebooks to execute one per core.
   local_extensions:
     notebook_download: _ext
+    parallel_execution: _ext
   config:
     # The whole list (this key replaces Jupyter Book's default one): the default extensions
     # less sphinx_thebe, which points every page at a CDN, plus the book's own.
@@ -56,6 +58,7 @@ sphinx:
       - sphinx_exercise
       - sphinxcontrib.bibtex
       - notebook_download
+      - parallel_execution
     # Offline math: MathJax 3 from the built book. `make book` copies it into _mathjax/ (from the
     # django-static-mathjax package), which Sphinx copies to the root of the HTML; a relative
     # mathjax_path is taken relative to _static/, hence the "../".

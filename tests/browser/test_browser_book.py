@@ -219,6 +219,8 @@ def test_chapter_downloads_as_a_notebook(visit, driver, site, chapter):
     assert code == [cell.source for cell in source.cells if cell.cell_type == "code"], (
         f"{href}: not the code of {chapter.replace('.html', '.md')} (is the built book older than the chapter?)")
     assert notebook.metadata.kernelspec.name == "python3"
+    if driver.find_elements(By.CSS_SELECTOR, "article.bd-article .cell_output"):
+        assert any(cell.get("outputs") for cell in notebook.cells), f"{href}: the page shows outputs, the notebook none"
 
 
 def test_collapsible_solutions(visit, driver, site, pages):
