@@ -5,7 +5,7 @@ import sys
 from pathlib import Path
 
 from .paths import exercises_dir, solutions_dir
-from .sandbox import CPU_SECONDS, Limits
+from .sandbox import CPU_SECONDS, Limits, warm_up
 
 
 def pick_submission(path, exercise):
@@ -23,6 +23,7 @@ def pick_submission(path, exercise):
 
 
 def cmd_grade(args):
+    warm_up()
     from .grader import error_results, grade_notebook, write_results
 
     try:
@@ -36,6 +37,7 @@ def cmd_grade(args):
 
 
 def cmd_batch(args):
+    warm_up(args.jobs)
     from .batch import grade_folder
 
     rows = grade_folder(args.folder, args.exercise, args.csv, args.jobs, Limits(args.cpu_seconds))

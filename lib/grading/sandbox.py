@@ -173,9 +173,16 @@ def acquire():
     try:
         return _idle.get_nowait()
     except queue.Empty:
+        warm_up(len(_servers) + 1)
+        return _idle.get()
+
+
+def warm_up(count=1):
+    """Start fork servers ahead of need, so their numpy import overlaps the parent's own work."""
+    while len(_servers) < count:
         server = ForkServer()
         _servers.append(server)
-        return server
+        _idle.put(server)
 
 
 @atexit.register

@@ -1,0 +1,78 @@
+"""The instructor's commands end to end: batch to CSV, and the Gradescope zip run on an /autograder-like tree."""
+
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from grading.cli import main
+
+CORPUS = Path(__file__).parent / "grading_corpus"
+EXERCISE = "ex02-angular-velocity"
+
+
+@pytest.fixture(scope="module")
+def autograder_zip(tmp_path_factory):
+    out = tmp_path_factory.mktemp("zip") / "autograder.zip"
+    main(["gradescope", "--exercise", EXERCISE, "--out", str(out)])
+    return out
+
+
+def test_zip_holds_setup_runner_pinned_requirements_grader_and_master(autograder_zip):
+    with zipfile.ZipFile(autograder_zip) as zf:
+        names = set(zf.namelist())
+        requirements = zf.read("requirements.txt").decode().split()
+        modes = {i.filename: i.external_attr >> 16 for i in zf.infolist()}
+    assert {"setup.sh", "run_autograder", "requirements.txt", f"solutions/{EXERCISE}.ipynb",
+            "lib/grading/runner.py", "lib/grading/specs/ex02_angular_velocity.py", "lib/rigidbody/__init__.py"} <= names
+    assert not any("__pycache__" in n for n in names)
+    assert all("==" in line for line in requirements) and any(line.startswith("numpy==") for line in requirements)
+    assert modes["run_autograder"] & 0o111 and modes["setup.sh"] & 0o111
+
+
+def run_autograder(autograder_zip, root, submissions):
+    with zipfile.ZipFile(autograder_zip) as zf:
+        zf.extractall(root / "source")
+    (root / "submission").mkdir()
+    for name in submissions:
+        shutil.copy(CORPUS / name, root / "submission" / name)
+    env = {"PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin", "GRADING_AUTOGRADER_ROOT": str(root)}
+    subprocess.run(["bash", str(root / "source" / "run_autograder")], env=env, check=True, cwd=root, timeout=120)
+    return json.loads((root / "results" / "results.json").read_text())
+
+
+def test_run_autograder_grades_the_submission_with_its_own_copy(autograder_zip, tmp_path):
+    results = run_autograder(autograder_zip, tmp_path, ["honest.ipynb"])
+    assert results["score"] == 10
+    assert {t["visibility"] for t in results["tests"]} == {"visible", "after_published", "hidden"}
+    assert all(set(t) == {"name", "score", "max_score", "status", "output", "visibility"} for t in results["tests"])
+
+
+def test_run_autograder_writes_results_for_a_broken_submission(autograder_zip, tmp_path):
+    results = run_autograder(autograder_zip, tmp_path, ["invalid_json.ipynb"])
+    assert results["score"] == 0 and "not JSON" in results["output"]
+
+
+def test_run_autograder_without_a_notebook_says_so(autograder_zip, tmp_path):
+    results = run_autograder(autograder_zip, tmp_path, [])
+    assert results["score"] == 0 and "no notebook" in results["output"]
+
+
+def test_batch_command_writes_one_row_per_submission(tmp_path):
+    folder = tmp_path / "submissions"
+    folder.mkdir()
+    for name in ("honest.ipynb", "invalid_json.ipynb", "renamed.ipynb"):
+        shutil.copy(CORPUS / name, folder / name)
+    main(["batch", str(folder), "--exercise", EXERCISE, "--csv", str(tmp_path / "grades.csv"), "--jobs", "2"])
+    with open(tmp_path / "grades.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [r["submission"] for r in rows] == ["honest.ipynb", "invalid_json.ipynb", "renamed.ipynb"]
+    assert [float(r["score"]) for r in rows] == [10, 0, 8]
+    assert list(rows[0]) == ["submission", "score", "max_score", "q1", "q2", "q3", "q4", "q5", "error"]
+    assert float(rows[2]["q1"]) == 0 and float(rows[2]["q2"]) == 2 and "not JSON" in rows[1]["error"]
