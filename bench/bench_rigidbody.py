@@ -89,6 +89,7 @@ def main():
     errors = {
         "exp3": exp_errors(exp3, sample),
         "scipy from_rotvec.as_matrix": exp_errors(lambda v: Rotation.from_rotvec(v).as_matrix(), sample),
+        "modern_robotics MatrixExp3": exp_errors(lambda v: np.array(mr_exp_loop(v)), sample),
         "log3": log_errors(log3, sample),
         "scipy from_matrix.as_rotvec": log_errors(lambda M: Rotation.from_matrix(M).as_rotvec(), sample),
         "modern_robotics MatrixLog3": log_errors(lambda M: np.array([_mr_log_vector(m) for m in M]), sample),
