@@ -48,52 +48,47 @@ def show(x):
     return np.array2string(np.asarray(x, dtype=float), precision=6, suppress_small=True, separator=", ")
 
 
+class Comparator:
+    """Turns the answer into numbers of the expected shape, then asks ``matches`` (ok, note)."""
+
+    def __call__(self, actual, expected, atol=None):
+        arr = as_numbers(actual, expected)
+        if isinstance(arr, Verdict):
+            return arr
+        ok, note = self.matches(arr, expected, self.atol if atol is None else atol)
+        return PASS if ok else Verdict(False, "wrong value", f"got {show(arr)}, expected {show(expected)}{note}")
+
+
 @dataclass(frozen=True)
-class Allclose:
+class Allclose(Comparator):
     """Entrywise |actual - expected| <= atol + rtol |expected|."""
 
     atol: float = 1e-9
     rtol: float = 1e-7
 
-    def __call__(self, actual, expected, atol=None):
-        arr = as_numbers(actual, expected)
-        if isinstance(arr, Verdict):
-            return arr
-        if np.allclose(arr, expected, rtol=self.rtol, atol=self.atol if atol is None else atol):
-            return PASS
-        return Verdict(False, "wrong value", f"got {show(arr)}, expected {show(expected)}")
+    def matches(self, arr, expected, atol):
+        return np.allclose(arr, expected, rtol=self.rtol, atol=atol), ""
 
 
 @dataclass(frozen=True)
-class SameRotation:
+class SameRotation(Comparator):
     """Rotations compared by R R_true^T = I (max entry error <= atol); R must also be 3x3."""
 
     atol: float = 1e-9
 
-    def __call__(self, actual, expected, atol=None):
-        arr = as_numbers(actual, expected)
-        if isinstance(arr, Verdict):
-            return arr
+    def matches(self, arr, expected, atol):
         err = np.max(np.abs(arr @ expected.T - np.eye(3)))
-        if err <= (self.atol if atol is None else atol):
-            return PASS
-        return Verdict(False, "wrong value", f"got {show(arr)}, expected {show(expected)} (max |R R_true^T - I| = {err:.2g})")
+        return err <= atol, f" (max |R R_true^T - I| = {err:.2g})"
 
 
 @dataclass(frozen=True)
-class ExponentialCoordinates:
+class ExponentialCoordinates(Comparator):
     """w = omega_hat theta compared entrywise; when theta is pi (within ``pi_tol``) -w is accepted too."""
 
     atol: float = 1e-7
     pi_tol: float = 1e-9
 
-    def __call__(self, actual, expected, atol=None):
-        arr = as_numbers(actual, expected)
-        if isinstance(arr, Verdict):
-            return arr
-        tol = self.atol if atol is None else atol
+    def matches(self, arr, expected, atol):
         at_pi = abs(np.linalg.norm(expected) - np.pi) <= self.pi_tol
-        if np.allclose(arr, expected, rtol=0, atol=tol) or (at_pi and np.allclose(arr, -expected, rtol=0, atol=tol)):
-            return PASS
-        also = " (or its negative, since theta = pi)" if at_pi else ""
-        return Verdict(False, "wrong value", f"got {show(arr)}, expected {show(expected)}{also}")
+        ok = np.allclose(arr, expected, rtol=0, atol=atol) or at_pi and np.allclose(arr, -expected, rtol=0, atol=atol)
+        return ok, " (or its negative, since theta = pi)" if at_pi else ""
