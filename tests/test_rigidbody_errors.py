@@ -63,6 +63,13 @@ def test_vee_of_a_matrix_that_is_not_skew_symmetric():
         vee(skew([1, 2, 3]) + np.diag([1e-3, 0.0, 0.0]), tol=1e-4)
 
 
+def test_vee_names_the_worst_matrix_of_a_batch():
+    W = skew(np.ones((2, 4, 3)))
+    W[1, 2, 0, 0] = 0.25
+    with pytest.raises(ValueError, match=r"W\[1, 2\] is not skew-symmetric: \|W \+ W\^T\|/2 reaches 0\.25"):
+        vee(W)
+
+
 def test_exp3_of_a_vector_whose_norm_overflows():
     with pytest.raises(ValueError, match=r"w is too large: its norm \|w\| overflows float64; expected \|w\| < 1e308"):
         exp3([1.7e308, 1.7e308, 1.7e308])

@@ -71,3 +71,15 @@ def vector_norms(v):
     (5e+300, 5e-300)
     """
     return np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])
+
+
+def worst_item(name, badness):
+    """``name`` for a single item, ``name[i, j]`` naming the worst item of a batch (largest badness).
+
+    >>> worst_item("R", np.array(0.5)), worst_item("R", np.array([[0.0, 2.0], [1.0, 0.0]]))
+    ('R', 'R[0, 1]')
+    """
+    if badness.ndim == 0:
+        return name
+    index = np.unravel_index(np.argmax(badness), badness.shape)
+    return f"{name}[{', '.join(str(int(i)) for i in index)}]"

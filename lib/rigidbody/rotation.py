@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ._validate import as_matrices
+from ._validate import as_matrices, worst_item
 
 #: Functions that need a rotation (log3, angular velocities) accept R when max |R^T R - I| <= this.
 ROTATION_TOLERANCE = 1e-6
@@ -54,19 +54,12 @@ def require_rotation(R, tol=ROTATION_TOLERANCE, name="R"):
     R = as_matrices(R, name)
     err = orthogonality_error(R)
     if err.size and not err.max() <= tol:  # NaN (from overflow) fails too
-        where = _label(name, err)
+        where = worst_item(name, err)
         raise ValueError(
             f"{where} is not a rotation matrix: max |R^T R - I| is {err.max():.3g}; expected at most {tol:g}"
         )
     det = np.linalg.det(R)
     if det.size and not det.min() > 0:
-        where = _label(name, -det)
+        where = worst_item(name, -det)
         raise ValueError(f"{where} is not a rotation matrix: det R is {det.min():.3g} (a reflection); expected det R = +1")
 
-
-def _label(name, badness):
-    """``name`` for a single matrix, ``name[i, j]`` for the worst matrix of a batch."""
-    if badness.ndim == 0:
-        return name
-    index = np.unravel_index(np.argmax(badness), badness.shape)
-    return f"{name}[{', '.join(str(int(i)) for i in index)}]"

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ._validate import as_matrices, as_vectors
+from ._validate import as_matrices, as_vectors, worst_item
 
 #: How far from skew-symmetric a matrix may be before ``vee`` refuses it (absolute, per entry).
 SKEW_TOLERANCE = 1e-9
@@ -39,11 +39,18 @@ def vee(W, tol=SKEW_TOLERANCE):
     Traceback (most recent call last):
     ...
     ValueError: W is not skew-symmetric: |W + W^T|/2 reaches 1; expected at most 1e-09
+    >>> vee(np.stack([np.zeros((3, 3)), np.eye(3)]))
+    Traceback (most recent call last):
+    ...
+    ValueError: W[1] is not skew-symmetric: |W + W^T|/2 reaches 1; expected at most 1e-09
     """
     W = as_matrices(W, "W")
-    sym_part = np.max(np.abs(W + np.swapaxes(W, -1, -2)), initial=0.0) / 2
-    if sym_part > tol:
-        raise ValueError(f"W is not skew-symmetric: |W + W^T|/2 reaches {sym_part:.3g}; expected at most {tol:g}")
+    sym_part = np.max(np.abs(W + np.swapaxes(W, -1, -2)), axis=(-2, -1)) / 2
+    if sym_part.size and sym_part.max() > tol:
+        raise ValueError(
+            f"{worst_item('W', sym_part)} is not skew-symmetric: |W + W^T|/2 reaches {sym_part.max():.3g};"
+            f" expected at most {tol:g}"
+        )
     return skew_part_vector(W)
 
 
