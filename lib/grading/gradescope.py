@@ -15,13 +15,15 @@ DEPENDENCIES = ("numpy", "nbformat", "fastjsonschema", "jsonschema", "jsonschema
                 "rpds-py", "attrs", "jupyter_core", "platformdirs", "traitlets", "typing_extensions")
 
 SETUP = """#!/usr/bin/env bash
-# Gradescope runs this once when it builds the autograder image.
+# Gradescope runs this once when it builds the autograder image (choose a base image with
+# Python >= 3.11, e.g. Ubuntu 24.04). The grader's pinned dependencies go into their own venv.
 set -euo pipefail
 cd /autograder/source
-if ! command -v python3 >/dev/null || ! python3 -m pip --version >/dev/null 2>&1; then
-    apt-get update && apt-get install -y python3 python3-pip
+if ! python3 -m venv --help >/dev/null 2>&1 || ! python3 -c "import ensurepip" 2>/dev/null; then
+    apt-get update && apt-get install -y python3 python3-venv
 fi
-python3 -m pip install --no-cache-dir -r requirements.txt || python3 -m pip install --no-cache-dir --break-system-packages -r requirements.txt
+python3 -m venv /autograder/venv
+/autograder/venv/bin/python -m pip install --no-cache-dir -r requirements.txt
 """
 
 RUN = """#!/usr/bin/env bash
@@ -32,7 +34,9 @@ ROOT="${{GRADING_AUTOGRADER_ROOT:-/autograder}}"
 mkdir -p "$ROOT/results"
 export PYTHONPATH="$ROOT/source/lib"
 export GRADING_SOLUTIONS="$ROOT/source/solutions"
-python3 -m grading grade "$ROOT/submission" --exercise {exercise} --out "$ROOT/results/results.json"
+PYTHON="$ROOT/venv/bin/python"
+[ -x "$PYTHON" ] || PYTHON=python3
+"$PYTHON" -m grading grade "$ROOT/submission" --exercise {exercise} --out "$ROOT/results/results.json"
 """
 
 
