@@ -31,7 +31,7 @@ $(MATHJAX): $(INSTALLED)
 browser:
 	@test -x /usr/bin/chromium -a -x /usr/bin/chromedriver || { \
 	  $(SUDO) apt-get update && \
-	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -q chromium chromium-driver fonts-dejavu-core; }
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium chromium-driver fonts-dejavu-core; }
 
 book: setup mathjax
 	$(BIN)/jupyter-book build . -W -n --keep-going

@@ -135,6 +135,7 @@ class Visit:
     images: list
     links: list
     refs: list
+    article: dict
     console: list = field(default_factory=list)
     requests: list = field(default_factory=list)
     resources: list = field(default_factory=list)
@@ -179,6 +180,19 @@ return [...document.querySelectorAll('a[href]')].map(a => ({
 REFS = """
 return [...document.querySelectorAll('article.bd-article a.reference.internal[href*="#"]')].map(a => ({
   href: a.href, text: a.textContent.trim().slice(0, 60)}));
+"""
+
+ARTICLE = """
+const article = document.querySelector('article.bd-article');
+if (!article) return {title: '', equations: {}, solutions: 0, outputs: 0};
+const h1 = article.querySelector('h1');
+return {
+  title: h1 ? h1.innerText.replace(/#$/, '').trim() : '',
+  equations: Object.fromEntries([...article.querySelectorAll("div.math[id^='equation-']")].map(
+      e => [e.id, (e.querySelector('.eqno') || {textContent: ''}).textContent.replace('#', '').trim()])),
+  solutions: article.querySelectorAll('.solution.dropdown').length,
+  outputs: article.querySelectorAll('.cell_output').length,
+};
 """
 
 
@@ -231,10 +245,11 @@ def visit(driver, site, book):
             images = driver.execute_async_script(IMAGES)
             links = driver.execute_script(LINKS)
             refs = driver.execute_script(REFS)
+            article = driver.execute_script(ARTICLE)
             resources = driver.execute_script("return performance.getEntriesByType('resource').map(r => r.name)")
             screenshot(driver, ARTIFACTS / screenshot_name(page, "light"))
             console, requests = drain_logs(driver)
-            cache[page] = Visit(page, site + page, math, images, links, refs, console, requests, resources)
+            cache[page] = Visit(page, site + page, math, images, links, refs, article, console, requests, resources)
         return cache[page]
 
     return open_page

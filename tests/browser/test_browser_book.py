@@ -144,13 +144,23 @@ def cross_references(visit, site, pages, kind):
     return refs
 
 
+def by_target_page(refs):
+    """Cross-references ordered by the page they lead to, so that each page is loaded once."""
+    return sorted(refs.items(), key=lambda item: urldefrag(item[0]))
+
+
+def follow(driver, href):
+    """Follow a link as a reader does; return its target element once MathJax has laid the page out."""
+    driver.get(href)
+    wait_for_math(driver)
+    return driver.find_element(By.ID, urldefrag(href)[1])
+
+
 def test_equation_references_land_on_the_equation(visit, driver, site, pages):
     refs = cross_references(visit, site, pages, lambda fragment, ids: fragment.startswith("equation-"))
     assert refs, "no {eq} cross-reference in any page of the book"
-    for href, (page, text) in refs.items():
-        driver.get(href)
-        wait_for_math(driver)
-        target = driver.find_element(By.ID, urldefrag(href)[1])
+    for href, (page, text) in by_target_page(refs):
+        target = follow(driver, href)
         where = f"{page}: {text} -> {href}"
         assert "math" in target.get_attribute("class").split(), where
         assert target.find_elements(By.CSS_SELECTOR, "mjx-container[display='true']"), f"{where}: not a typeset equation"
@@ -162,12 +172,11 @@ def test_proposition_references_land_on_the_box(visit, driver, site, pages):
     def is_proof_box(fragment, ids):
         return fragment in ids and not fragment.startswith("equation-")
 
-    boxes = {}
-    for href, (page, text) in cross_references(visit, site, pages, is_proof_box).items():
-        driver.get(href)
-        target = driver.find_element(By.ID, urldefrag(href)[1])
+    boxes = []
+    for href, (page, text) in by_target_page(cross_references(visit, site, pages, is_proof_box)):
+        target = follow(driver, href)
         if "proof" in target.get_attribute("class").split():
-            boxes[href] = (page, text, target)
+            boxes.append(href)
             assert in_viewport(driver, target), f"{page}: {text} -> {href}: the box is not on screen"
             assert target.find_element(By.CLASS_NAME, "admonition-title").text, f"{page}: {text}: box without a title"
     assert boxes, "no {prf:ref} cross-reference to a proposition (or theorem, lemma) box in any page"
@@ -185,15 +194,12 @@ def test_search_finds_rodrigues(driver, site, book):
     assert "Rodrigues" in driver.find_element(By.ID, "search-results").text
 
 
-def test_chapters_and_equations_are_numbered(driver, visit, site, chapters, chapter):
-    visit(chapter)
-    driver.get(site + chapter)
+def test_chapters_and_equations_are_numbered(visit, chapters, chapter):
     number = chapters.index(chapter) + 1
-    title = driver.find_element(By.CSS_SELECTOR, "article.bd-article h1")
-    assert title.text.startswith(f"{number}. "), f"{chapter}: title {title.text!r} is not numbered {number}."
-    for equation in driver.find_elements(By.CSS_SELECTOR, "article.bd-article div.math[id^='equation-']"):
-        label = equation.find_element(By.CLASS_NAME, "eqno").get_attribute("textContent")
-        assert re.match(rf"\({number}\.\d+\)", label), f"{chapter}: equation {equation.get_attribute('id')} numbered {label!r}"
+    article = visit(chapter).article
+    assert article["title"].startswith(f"{number}. "), f"{chapter}: title {article['title']!r} is not numbered {number}."
+    wrong = {label: eqno for label, eqno in article["equations"].items() if not re.fullmatch(rf"\({number}\.\d+\)", eqno)}
+    assert wrong == {}, f"{chapter}: equations not numbered ({number}.k)"
 
 
 def test_chapter_links_the_notation_page(visit, site, chapter):
@@ -202,12 +208,12 @@ def test_chapter_links_the_notation_page(visit, site, chapter):
     assert to_notation, f"{chapter}: the text links nowhere to the notation page (notation.md)"
 
 
-def test_chapter_downloads_as_a_notebook(visit, driver, site, chapter):
-    visit(chapter)
-    driver.get(site + chapter)
-    button = driver.find_element(By.CSS_SELECTOR, ".dropdown-download-buttons a[href$='.ipynb']")
-    href = button.get_attribute("href")
-    text = driver.execute_async_script(
+def test_chapter_downloads_as_a_notebook(visit, driver, chapter):
+    record = visit(chapter)
+    buttons = [link["href"] for link in record.links if link["download"] and link["href"].endswith(".ipynb")]
+    assert buttons, f"{chapter}: no .ipynb in the download menu"
+    href = buttons[0]
+    text = driver.execute_async_script(  # as the browser downloads it, from the book's origin
         "const done = arguments[arguments.length - 1];"
         "fetch(arguments[0]).then(r => r.ok ? r.text() : 'HTTP ' + r.status).then(done, e => done(String(e)));",
         href,
@@ -219,14 +225,13 @@ def test_chapter_downloads_as_a_notebook(visit, driver, site, chapter):
     assert code == [cell.source for cell in source.cells if cell.cell_type == "code"], (
         f"{href}: not the code of {chapter.replace('.html', '.md')} (is the built book older than the chapter?)")
     assert notebook.metadata.kernelspec.name == "python3"
-    if driver.find_elements(By.CSS_SELECTOR, "article.bd-article .cell_output"):
+    if record.article["outputs"]:
         assert any(cell.get("outputs") for cell in notebook.cells), f"{href}: the page shows outputs, the notebook none"
 
 
 def test_collapsible_solutions(visit, driver, site, pages):
     found = []
-    for page in pages:
-        visit(page)
+    for page in [p for p in pages if visit(p).article["solutions"]]:
         driver.get(site + page)
         for solution in driver.find_elements(By.CSS_SELECTOR, "article.bd-article .solution.dropdown"):
             body = solution.find_element(By.CSS_SELECTOR, ".admonition-title ~ *")
