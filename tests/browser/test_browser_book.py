@@ -4,7 +4,6 @@ Every page of _toc.yml is opened once; see conftest.py. Screenshots go to artifa
 """
 
 import functools
-import json
 import re
 import urllib.error
 import urllib.request
@@ -22,9 +21,9 @@ from selenium.webdriver.support.ui import WebDriverWait
 ROOT = Path(__file__).resolve().parents[2]
 
 # Raw TeX left in the visible text (outside code): a formula MathJax did not typeset.
-RAW_MATH = re.compile(r"\$\$|\\\(|\\\)|\\\[|\\\]|\\begin\{|\$\\|\\[a-zA-Z]+\{[^}]*\}\$")
-# Console messages a healthy page may print (none so far: every error fails the test).
-CONSOLE_ALLOWED = re.compile(r"favicon\.ico")
+RAW_MATH = re.compile(r"\$\$|\\\(|\\\)|\\\[|\\\]|\\begin\{|\$\\|\$[^\s$][^$\n]{0,60}[^\s$]\$|\$[A-Za-z]\$")
+# Console errors a healthy page may show: only the browser's own request for a favicon the book has none of.
+CONSOLE_ALLOWED = re.compile(r"/favicon\.ico ")
 # Schemes of requests that never leave the machine.
 LOCAL_SCHEMES = ("data:", "blob:", "about:", "chrome-extension:", "chrome:")
 
