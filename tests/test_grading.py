@@ -105,3 +105,28 @@ def test_grade_without_exercise_or_metadata_still_gives_results(tmp_path):
     nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("x = 1")]), path)
     results = grade_notebook(path)
     assert results["score"] == 0 and results["tests"] == [] and "--exercise" in results["output"]
+
+
+def test_child_that_sleeps_is_stopped_by_the_wall_clock():
+    program = extract(["import time\ndef f():\n    time.sleep(60)"])
+    statements = [{"source": s.source, "filename": s.filename, "lineno": s.lineno} for s in program.needed_by("f")]
+    run = run_question(statements, "f", "function", [[]], ["time"], Limits(cpu_seconds=1))
+    assert "longer than the time limit of 5 s" in run.failure
+
+
+def test_self_check_prints_the_failing_public_case_and_raises_while_unanswered(capsys):
+    from grading import check
+
+    def skew(w):
+        return np.zeros((3, 3))
+
+    check("q1", skew, exercise="ex02-angular-velocity")
+    printed = capsys.readouterr().out
+    assert printed.startswith("q1 skew: 0 of 2 public cases passed.")
+    assert "FAILED: w = (1, 2, 3): got [[0., 0., 0.]," in printed and "expected [[ 0., -3.,  2.]," in printed
+
+    def unanswered(w):
+        raise NotImplementedError
+
+    with pytest.raises(NotImplementedError, match="q1: skew is not implemented yet"):
+        check("q1", unanswered, exercise="ex02-angular-velocity")

@@ -5,6 +5,12 @@ Children are forked by a fork server, ``python -I -S runner.py`` with a minimal 
 JSON, and its answer is the last line of its stdout file that starts with a random per-run token. Limits: CPU seconds and a wall-clock timeout, address
 space, output size, no new processes; as root also chroot into an empty directory and a
 fresh unprivileged uid, so the repository (solutions, specs, the grader) is out of its reach.
+
+Without root (a student grading their own notebook, an instructor's own account) there is no
+chroot and no change of uid: the child keeps its limits and its separate process, and answers
+are still compared only here, but it can read what the user can read, solutions included, and
+signal the user's processes. Grade untrusted submissions as root: in a container, or on
+Gradescope, which runs the autograder as root.
 """
 
 import atexit
