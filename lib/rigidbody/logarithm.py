@@ -33,27 +33,46 @@ def _block_report(r):
     return np.max(deviations), det.min()
 
 
+def _dot(a, b):
+    """Row-wise dot product of (3, m) arrays, elementwise so that each item's result does not
+    depend on the batch it came in (einsum may sum in a different order for other sizes)."""
+    product = a[0] * b[0]
+    product += a[1] * b[1]
+    product += a[2] * b[2]
+    return product
+
+
 def _log_rows(r, w, check):
     """Kernel of log3 on one block: r (9, m) holds R_ij in r[3 i + j]; w receives (3, m)."""
     report = _block_report(r) if check else None
-    t = r[0] + r[4] + r[8] - 1.0
-    ux, uy, uz = r[7] - r[5], r[2] - r[6], r[3] - r[1]
-    u_norm = np.sqrt(ux * ux + uy * uy + uz * uz)
+    t = r[0] + r[4]
+    t += r[8]
+    t -= 1.0
+    u = np.empty_like(w)
+    for row, (a, b) in zip(u, ((7, 5), (2, 6), (3, 1))):
+        np.subtract(r[a], r[b], out=row)
+    u_norm = np.sqrt(_dot(u, u))
     theta = np.arctan2(u_norm, t)
     # theta > pi/2: the column of K = R + R^T - t I with the largest diagonal entry
-    d0, d1, d2 = 2.0 * r[0] - t, 2.0 * r[4] - t, 2.0 * r[8] - t
+    d0, d1, d2 = d = r[::4] * 2.0
+    d -= t
     px, py, pz = r[5] + r[7], r[2] + r[6], r[1] + r[3]
-    first, second = (d0 >= d1) & (d0 >= d2), d1 >= d2
-    kx = np.where(first, d0, np.where(second, pz, py))
-    ky = np.where(first, pz, np.where(second, d1, px))
-    kz = np.where(first, py, np.where(second, px, d2))
-    k_norm = np.sqrt(kx * kx + ky * ky + kz * kz)  # >= 2/3 where it is used
-    k_scale = np.copysign(theta / np.maximum(k_norm, _TINY), kx * ux + ky * uy + kz * uz)
-    u_scale = theta / np.maximum(u_norm, _TINY)
+    first = d0 >= d1
+    first &= d0 >= d2
+    second = d1 >= d2
+    k = np.stack([
+        np.where(first, d0, np.where(second, pz, py)),
+        np.where(first, pz, np.where(second, d1, px)),
+        np.where(first, py, np.where(second, px, d2)),
+    ])
+    k_norm = np.sqrt(_dot(k, k))  # >= 2/3 where it is used
+    k_scale = np.divide(theta, np.maximum(k_norm, _TINY, out=k_norm), out=k_norm)
+    np.copysign(k_scale, _dot(k, u), out=k_scale)
+    u_scale = np.divide(theta, np.maximum(u_norm, _TINY, out=u_norm), out=u_norm)
     obtuse = t < 0.0
-    scale = np.where(obtuse, k_scale, u_scale)
-    for out, k, u in zip(w, (kx, ky, kz), (ux, uy, uz)):
-        np.multiply(np.where(obtuse, k, u), scale, out=out)
+    np.copyto(u, k, where=obtuse)
+    np.copyto(u_scale, k_scale, where=obtuse)
+    np.multiply(u, u_scale, out=w)
     return report
 
 
