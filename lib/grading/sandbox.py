@@ -36,10 +36,10 @@ CPU_SECONDS = 5
 MEMORY_BYTES = 2 * 1024**3
 OUTPUT_BYTES = 8 * 1024**2
 
-#: Unprivileged uids for children when the grader runs as root: one per child, so that a
-#: submission cannot signal another submission's child.
+#: Unprivileged uids for children when the grader runs as root: one per child (from a random
+#: start, so two graders at once rarely meet), so a submission cannot signal another's child.
 UID_BASE, UID_COUNT = 61000, 4000
-_uids = itertools.count()
+_uids = itertools.count(secrets.randbelow(UID_COUNT))
 
 #: Environment variables passed through to the child (OpenBLAS needs these on some CPUs).
 PASSED_ENV = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
