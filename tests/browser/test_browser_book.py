@@ -228,6 +228,17 @@ def test_chapter_downloads_as_a_notebook(visit, driver, chapter):
         assert any(cell.get("outputs") for cell in notebook.cells), f"{href}: the page shows outputs, the notebook none"
 
 
+def test_exercise_notebooks_download_from_the_running_exercises_page(visit):
+    exercises = sorted((ROOT / "exercises").glob("*.ipynb"))
+    assert exercises, "no exercise notebook in exercises/"
+    offered = {urlsplit(link["href"]).path.rsplit("/", 1)[-1]: link["href"]
+               for link in visit("running-exercises.html").links if link["inArticle"] and "/_downloads/" in link["href"]}
+    for path in exercises:
+        assert path.name in offered, f"running-exercises.md offers no download of exercises/{path.name}"
+        status, _, body = fetch(offered[path.name])
+        assert status == 200 and body == path.read_bytes(), f"{offered[path.name]}: not exercises/{path.name}"
+
+
 def test_collapsible_solutions(visit, driver, site, pages):
     found = []
     for page in [p for p in pages if visit(p).article["solutions"]]:
