@@ -81,7 +81,7 @@ def log3(R, tol=ROTATION_TOLERANCE, check=True):
 
     At theta = pi both w and -w are correct; either may be returned. With ``check`` (the default)
     it raises ValueError when R is not a rotation within ``tol`` (max |R^T R - I|) or is a
-    reflection; ``check=False`` skips that test (a fifth of the time) for input known to be
+    reflection; ``check=False`` skips that test (about a quarter of the time) for input known to be
     in SO(3), and then returns a meaningless w for a matrix that is not.
 
     >>> np.round(log3([[0, -1, 0], [1, 0, 0], [0, 0, 1]]), 12)
