@@ -36,8 +36,9 @@ def judge(question, cases, expected, run):
     """[(ok, message)] per case; messages for hidden cases are redacted to the kind of failure."""
     verdicts = []
     for case, want, result in zip(cases, expected, run.results):
-        if "error" in result:
-            verdicts.append((False, f"raised {str(result['error'])[:600]}"))
+        if "error" in result or "invalid" in result:
+            text = f"raised {result['error']}" if "error" in result else f"not an answer: {result['invalid']}"
+            verdicts.append((False, text[:600]))
             continue
         verdict = question.compare(result.get("value"), want, atol=case.atol)
         verdicts.append((verdict.ok, verdict.detail if case.public else verdict.kind))

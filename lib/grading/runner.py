@@ -113,9 +113,13 @@ def run(request):
         try:
             obj = namespace[target]
             value = obj(*[argument(a) for a in args]) if request["kind"] == "function" else obj
-            results.append({"value": to_json(value)})
         except BaseException as exc:  # noqa: B036
             results.append({"error": describe(exc)})
+            continue
+        try:
+            results.append({"value": to_json(value)})
+        except BaseException as exc:  # noqa: B036 - a hostile value may raise anything while converted
+            results.append({"invalid": str(exc)[:300]})
     return {"problems": problems, "missing": False, "results": results}
 
 
