@@ -66,7 +66,6 @@ def test_check_numeric_passes_and_says_when_shapes_differ():
         check_numeric("eq-rodrigues", np.eye(2), np.eye(3))
 
 
-@pytest.mark.xfail(strict=True, reason="checks.py formats the index as (np.int64(1), np.int64(1)) under numpy 2")
 def test_check_numeric_says_where_and_by_how_much():
     with pytest.raises(AssertionError, match=r"eq-rodrigues fails: entry \(1, 1\) differs by 0\.5 \(atol 1e-12\)"):
         check_numeric("eq-rodrigues", np.eye(2), np.diag([1.0, 1.5]))

@@ -52,7 +52,7 @@ def check_numeric(label, actual, expected, atol=1e-12):
         raise AssertionError(f"{label} fails: shapes differ, {actual.shape} vs {expected.shape}")
     err = np.abs(actual - expected)
     if not np.all(err <= atol):
-        where = np.unravel_index(np.argmax(err), err.shape)
+        where = tuple(int(i) for i in np.unravel_index(np.argmax(err), err.shape))
         raise AssertionError(f"{label} fails: entry {where} differs by {err[where]:.3g} (atol {atol:g})")
     print(f"{label}: holds numerically (atol {atol:g})")
 
