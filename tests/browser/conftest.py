@@ -112,6 +112,7 @@ def driver():
         "--disable-default-apps",
         "--disable-extensions",
         "--disable-dev-shm-usage",
+        "--no-proxy-server",
         f"--window-size={WINDOW[0]},{WINDOW[1]}",
         f"--user-data-dir={profile}",
     ):

@@ -43,11 +43,15 @@ class Anchors(HTMLParser):
             self.ids.add(attrs["name"])
 
 
+# Straight to the book's server on 127.0.0.1, whatever proxy the environment names.
+DIRECT = urllib.request.build_opener(urllib.request.ProxyHandler({}))
+
+
 @functools.lru_cache(maxsize=None)
 def fetch(url):
     """(HTTP status, content type, body) of a same-site URL."""
     try:
-        with urllib.request.urlopen(url, timeout=30) as response:
+        with DIRECT.open(url, timeout=30) as response:
             return response.status, response.headers.get_content_type(), response.read()
     except urllib.error.HTTPError as error:
         return error.code, "", b""
