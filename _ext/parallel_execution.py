@@ -68,7 +68,10 @@ def execute_in_parallel(app, env, docnames):
             for path, notebook, read_fmt in todo
         ]
         for path, read_fmt, future in futures:
-            executed, seconds, traceback = future.result()
+            try:
+                executed, seconds, traceback = future.result()
+            except Exception as error:  # a worker that died: myst-nb runs the notebook itself
+                executed, seconds, traceback = None, 0.0, f"{type(error).__name__}: {error}"
             if traceback is not None:
                 logger.info(f"{path}: failed in parallel execution; myst-nb will run it and report the error")
                 continue

@@ -40,7 +40,7 @@ def toc_documents(toc_path=ROOT / "_toc.yml"):
     def walk(entries):
         for entry in entries or []:
             if "file" in entry:
-                documents.append(entry["file"])
+                documents.append(entry["file"].removesuffix(".md").removesuffix(".ipynb"))
             walk(entry.get("sections"))
 
     for part in toc.get("parts", [{"chapters": toc.get("chapters")}]):
