@@ -29,18 +29,19 @@ LOCAL_SCHEMES = ("data:", "blob:", "about:", "chrome-extension:", "chrome:")
 
 
 class Anchors(HTMLParser):
-    """The ids (and <a name>s) of an HTML page: the targets a #fragment can land on."""
+    """The ids (and <a name>s) of an HTML page, the targets a #fragment can land on, with their classes."""
 
     def __init__(self):
         super().__init__()
-        self.ids = set()
+        self.ids = {}
 
     def handle_starttag(self, tag, attrs):
         attrs = dict(attrs)
+        classes = frozenset((attrs.get("class") or "").split())
         if attrs.get("id"):
-            self.ids.add(attrs["id"])
+            self.ids[attrs["id"]] = classes
         if tag == "a" and attrs.get("name"):
-            self.ids.add(attrs["name"])
+            self.ids[attrs["name"]] = classes
 
 
 # Straight to the book's server on 127.0.0.1, whatever proxy the environment names.
@@ -59,9 +60,10 @@ def fetch(url):
 
 @functools.lru_cache(maxsize=None)
 def anchors(url):
+    """{id: classes of its element} of the page at ``url``."""
     parser = Anchors()
     parser.feed(fetch(url)[2].decode("utf-8", errors="replace"))
-    return frozenset(parser.ids)
+    return parser.ids
 
 
 def same_site_links(visit_record, site):
@@ -160,7 +162,7 @@ def follow(driver, href):
 
 
 def test_equation_references_land_on_the_equation(visit, driver, site, pages):
-    refs = cross_references(visit, site, pages, lambda fragment, ids: fragment.startswith("equation-"))
+    refs = cross_references(visit, site, pages, lambda fragment, ids: "math" in ids.get(fragment, ()))
     assert refs, "no {eq} cross-reference in any page of the book"
     for href, (page, text) in by_target_page(refs):
         target = follow(driver, href)
@@ -172,17 +174,14 @@ def test_equation_references_land_on_the_equation(visit, driver, site, pages):
 
 
 def test_proposition_references_land_on_the_box(visit, driver, site, pages):
-    def is_proof_box(fragment, ids):
-        return fragment in ids and not fragment.startswith("equation-")
-
-    boxes = []
-    for href, (page, text) in by_target_page(cross_references(visit, site, pages, is_proof_box)):
+    refs = cross_references(visit, site, pages, lambda fragment, ids: "proof" in ids.get(fragment, ()))
+    assert refs, "no {prf:ref} cross-reference to a proposition (or theorem, lemma) box in any page"
+    for href, (page, text) in by_target_page(refs):
         target = follow(driver, href)
-        if "proof" in target.get_attribute("class").split():
-            boxes.append(href)
-            assert in_viewport(driver, target), f"{page}: {text} -> {href}: the box is not on screen"
-            assert target.find_element(By.CLASS_NAME, "admonition-title").text, f"{page}: {text}: box without a title"
-    assert boxes, "no {prf:ref} cross-reference to a proposition (or theorem, lemma) box in any page"
+        where = f"{page}: {text} -> {href}"
+        assert "admonition" in target.get_attribute("class").split(), f"{where}: not a proposition box"
+        assert target.find_element(By.CLASS_NAME, "admonition-title").text, f"{where}: a box without a title"
+        assert in_viewport(driver, target), f"{where}: the box is not on screen"
 
 
 # --- reader features ------------------------------------------------------------------------------
