@@ -22,10 +22,10 @@ $(INSTALLED): requirements.txt constraints.txt lib/pyproject.toml
 
 mathjax: $(MATHJAX)
 
+# copied over in place (never removed first), so that a build running meanwhile always finds it
 $(MATHJAX): $(INSTALLED)
-	rm -rf _mathjax
-	mkdir -p _mathjax/mathjax
-	cp -r "$$($(BIN)/python -c 'import mathjax, pathlib; print(pathlib.Path(mathjax.__file__).parent / "static/mathjax/es5")')" _mathjax/mathjax/es5
+	mkdir -p _mathjax/mathjax/es5
+	cp -r "$$($(BIN)/python -c 'import mathjax, pathlib; print(pathlib.Path(mathjax.__file__).parent / "static/mathjax/es5")')"/. _mathjax/mathjax/es5/
 	test -f $@ && touch $@
 
 browser:
