@@ -5,6 +5,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from .grader import grade_notebook
+from .notebook import printable
 from .spec import load_spec
 
 
@@ -20,8 +21,8 @@ def question_scores(spec, results):
     for test in results["tests"]:
         qid = test["name"].split(" ", 1)[0]
         if qid in scores:
-            scores[qid] = round(scores[qid] + test["score"], 4)
-    return scores
+            scores[qid] += test["score"]
+    return {qid: round(score, 4) for qid, score in scores.items()}
 
 
 def error_text(results):
@@ -39,11 +40,12 @@ def grade_folder(folder, exercise, csv_path, jobs=2, limits=None):
     header = ["submission", "score", "max_score"] + [q.id for q in spec.questions] + ["error"]
     rows = []
     for path, (results, error) in zip(paths, outcomes):
+        name = printable(path.name)
         if results is None:
-            rows.append([path.name, 0.0, spec.max_score] + [0.0] * len(spec.questions) + [error])
+            rows.append([name, 0.0, spec.max_score] + [0.0] * len(spec.questions) + [printable(error)])
             continue
         scores = question_scores(spec, results)
-        rows.append([path.name, results["score"], spec.max_score] + [scores[q.id] for q in spec.questions]
+        rows.append([name, results["score"], spec.max_score] + [scores[q.id] for q in spec.questions]
                     + [error_text(results)])
     with open(csv_path, "w", newline="") as f:
         writer = csv.writer(f)

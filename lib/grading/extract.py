@@ -37,13 +37,25 @@ class Program:
         return any(name in s.names for s in self.statements)
 
     def needed_by(self, target):
-        """The statements that ``target`` needs, transitively by name, in notebook order (star imports always)."""
-        needed, frontier = set(), {target}
+        """The statements that ``target`` needs, transitively by name, in notebook order (star imports always).
+
+        Linear in the size of the program: each statement is visited once, however long a chain of
+        names a hostile notebook builds.
+        """
+        by_name = {}
+        for index, s in enumerate(self.statements):
+            for name in s.names:
+                by_name.setdefault(name, []).append(index)
+        keep = {i for i, s in enumerate(self.statements) if s.names == ()}
+        seen, frontier = {target}, [target]
         while frontier:
-            needed |= frontier
-            uses = set().union(*(s.uses for s in self.statements if set(s.names) & frontier)) if frontier else set()
-            frontier = uses - needed
-        return [s for s in self.statements if s.names == () or set(s.names) & needed]
+            for index in by_name.get(frontier.pop(), ()):
+                if index not in keep:
+                    keep.add(index)
+                    fresh = self.statements[index].uses - seen
+                    seen |= fresh
+                    frontier.extend(fresh)
+        return [s for i, s in enumerate(self.statements) if i in keep]
 
 
 def strip_magics(source):
@@ -96,6 +108,23 @@ def imported_modules(node):
     return ()
 
 
+def one_import_each(node):
+    """An import of several names as one import per name, so one that fails costs only its own name.
+
+    >>> [ast.unparse(n) for n in one_import_each(ast.parse("import numpy as np, rigidbody").body[0])]
+    ['import numpy as np', 'import rigidbody']
+    """
+    if not isinstance(node, (ast.Import, ast.ImportFrom)) or len(node.names) < 2:
+        return [node]
+    singles = []
+    for alias in node.names:
+        single = ast.Import([alias]) if isinstance(node, ast.Import) else ast.ImportFrom(node.module, [alias], node.level)
+        ast.copy_location(single, node)
+        single.split_import = True
+        singles.append(single)
+    return singles
+
+
 def used_names(node):
     return frozenset(sub.id for sub in ast.walk(node) if isinstance(sub, ast.Name))
 
@@ -112,15 +141,38 @@ def extract(sources):
             where = f" line {exc.lineno}" if getattr(exc, "lineno", None) else ""
             program.problems.append(f"code cell {index} was skipped: it does not parse ({type(exc).__name__}{where}: {getattr(exc, 'msg', exc)})")
             continue
-        for node in tree.body:
+        lines = None
+        for node in (single for top in tree.body for single in one_import_each(top)):
             names = defined_names(node)
             if names is None:
                 continue
-            segment = ast.get_source_segment(text, node, padded=False)
+            lines = lines or source_lines(text)
             decorators = getattr(node, "decorator_list", [])
             start = decorators[0].lineno if decorators else node.lineno
-            if decorators:
-                segment = "\n".join(text.split("\n")[start - 1:node.end_lineno])
+            if getattr(node, "split_import", False):
+                segment = ast.unparse(node)
+            else:
+                segment = source_segment(lines, start, 0 if decorators else node.col_offset, node.end_lineno, node.end_col_offset)
             modules = imported_modules(node)
             program.statements.append(Statement(segment, filename, start, names, used_names(node) - set(names), modules))
     return program
+
+
+def source_lines(text):
+    """The lines of ``text`` as the parser counts them (\\n, \\r\\n or a lone \\r ends a line)."""
+    return text.replace("\r\n", "\n").replace("\r", "\n").split("\n")
+
+
+def source_segment(lines, start, start_col, end, end_col):
+    """The source from (start, start_col) to (end, end_col), lines from 1 and columns in UTF-8 bytes as in ast.
+
+    ast.get_source_segment splits the whole text on every call, which is quadratic for a cell
+    of many statements; this slices lines split once.
+
+    >>> source_segment(["x = 1; y = 'é'", "z"], 1, 7, 1, 15)
+    "y = 'é'"
+    """
+    first, last = lines[start - 1].encode(), lines[end - 1].encode()
+    if start == end:
+        return first[start_col:end_col].decode()
+    return "\n".join([first[start_col:].decode()] + lines[start:end - 1] + [last[:end_col].decode()])

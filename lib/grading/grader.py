@@ -9,9 +9,10 @@ the expected value.
 import json
 import os
 import time
+import unicodedata
 
 from .extract import extract
-from .notebook import code_cells, exercise_of, read_notebook
+from .notebook import code_cells, exercise_of, printable, read_notebook
 from .reference import expected_answers
 from .sandbox import Limits, run_question
 from .spec import load_spec
@@ -66,14 +67,36 @@ def question_tests(question, cases, verdicts, header):
     return tests
 
 
+#: How many of a notebook's names a "not found" message lists.
+SHOWN_NAMES = 30
+
+
+def lookalike_note(names):
+    """A note on defined names that are not plain ASCII: they may look like the expected name but differ.
+
+    >>> lookalike_note(["ѕkew", "vee"])
+    " 'ѕkew' is not plain ASCII (U+0455 CYRILLIC SMALL LETTER DZE): type the name with a plain keyboard."
+    """
+    notes = []
+    for name in names:
+        odd = [f"U+{ord(c):04X} {unicodedata.name(c, 'unnamed')}" for c in dict.fromkeys(name) if ord(c) > 127]
+        if odd:
+            notes.append(f" {name!r} is not plain ASCII ({', '.join(odd[:3])}): type the name with a plain keyboard.")
+    return "".join(notes[:3])
+
+
+def not_found_message(question, program):
+    what = f"a function `def {question.name}(...)`" if question.kind == "function" else f"a variable `{question.name} = ...`"
+    found = sorted({n for s in program.statements for n in s.names})
+    shown = ", ".join(found[:SHOWN_NAMES]) + (f" and {len(found) - SHOWN_NAMES} more" if len(found) > SHOWN_NAMES else "")
+    return (f"{question.id}: expected {what} in the notebook, but none was found (defined names: "
+            f"{shown or 'none'}). Keep the name the exercise gives.{lookalike_note(found)}")
+
+
 def grade_question(question, cases, expected, program, limits):
     """Gradescope tests for one question of a parsed submission."""
     if not program.defines(question.name):
-        what = f"a function `def {question.name}(...)`" if question.kind == "function" else f"a variable `{question.name} = ...`"
-        found = sorted({n for s in program.statements for n in s.names})
-        msg = (f"{question.id}: expected {what} in the notebook, but none was found (defined names: "
-               f"{', '.join(found) or 'none'}). Keep the name the exercise gives.")
-        return question_tests(question, cases, [(False, "not found")] * len(cases), msg)
+        return question_tests(question, cases, [(False, "not found")] * len(cases), not_found_message(question, program))
     statements = program.needed_by(question.name)
     payload = [{"source": s.source, "filename": s.filename, "lineno": s.lineno} for s in statements]
     modules = sorted({m for s in statements for m in s.modules})
@@ -106,8 +129,9 @@ def grade_notebook(path, exercise=None, limits=None):
                       "pass --exercise exNN-name to say which exercise this is")
     spec = load_spec(exercise)
     notes = [] if named in (None, exercise) else [f"note: the notebook's metadata names {named}, graded as {exercise}"]
-    if error:
+    if nb is None:
         return finish(start, failed_everywhere(spec, error), spec.max_score, "\n".join(notes + [error]))
+    notes += [error] if error else []
     sources = code_cells(nb)
     if not any(s.strip() for s in sources):
         msg = "the notebook has no code: expected the exercise's functions in its code cells"
@@ -123,12 +147,13 @@ def grade_notebook(path, exercise=None, limits=None):
 def finish(start, tests, max_score, output):
     score = round(sum(t["score"] for t in tests), 2)
     summary = f"Score {score:g} of {max_score:g}." + (f"\n{output}" if output else "")
-    return {"score": score, "execution_time": round(time.monotonic() - start, 3), "output": summary, "tests": tests}
+    tests = [{key: printable(value) for key, value in t.items()} for t in tests]
+    return {"score": score, "execution_time": round(time.monotonic() - start, 3), "output": printable(summary), "tests": tests}
 
 
 def error_results(message):
     """The results.json of a grading that could not happen at all."""
-    return {"score": 0.0, "execution_time": 0.0, "output": message, "tests": []}
+    return {"score": 0.0, "execution_time": 0.0, "output": printable(message), "tests": []}
 
 
 def write_results(results, path):

@@ -4,17 +4,27 @@
 'the file is not a valid notebook: it is not JSON (Expecting property name enclosed in double quotes at line 1, column 2)'
 """
 
+import errno
 import json
+import os
+import re
+import stat
 import warnings
+from pathlib import Path
 
 import nbformat
+
+#: Lone UTF-16 surrogates: what Python decodes an undecodable byte of a file name to, and what
+#: JSON's "\\ud800" escapes give; they cannot be written as UTF-8.
+SURROGATES = re.compile("[\ud800-\udfff]")
 
 #: Notebooks larger than this are refused before parsing.
 MAX_NOTEBOOK_BYTES = 20 * 1024 * 1024
 
 
 def read_notebook_text(text):
-    """(notebook, None) for a valid nbformat-4 notebook, else (None, message saying what is wrong)."""
+    """(notebook, None) for a valid nbformat-4 notebook; (notebook, note) for one that breaks the
+    schema but whose cells can be read; else (None, message saying what is wrong)."""
     try:
         data = json.loads(text)
     except (ValueError, RecursionError) as exc:
@@ -33,17 +43,56 @@ def read_notebook_text(text):
             nb = nbformat.from_dict(data)
             nbformat.validate(nb)
     except Exception as exc:  # nbformat raises several kinds; all mean "not a valid notebook"
-        return None, f"the notebook does not follow nbformat 4: {str(exc).splitlines()[0][:300]}"
+        problem = f"the notebook does not follow nbformat 4: {str(exc).splitlines()[0][:300]}"
+        if not has_readable_cells(data):
+            return None, problem
+        return nbformat.from_dict({"cells": data["cells"], "metadata": data.get("metadata") or {}}), (
+            f"note: {problem}; its code cells were graded all the same (Jupyter opens such notebooks too)")
     return nb, None
 
 
-def read_notebook(path):
-    """(notebook, None) or (None, message) for the notebook file at ``path``."""
+def has_readable_cells(data):
+    """Whether every cell has a string cell_type and a source that is a string or a list of strings.
+
+    Such a notebook is graded even when it breaks the schema elsewhere (a missing key, a stray
+    field), as Jupyter opens it; anything else is refused.
+
+    >>> has_readable_cells({"cells": [{"cell_type": "code", "source": ["x = 1"]}]})
+    True
+    >>> has_readable_cells({"cells": [{"cell_type": "code", "source": [1]}]})
+    False
+    """
+    cells = data.get("cells")
+    return isinstance(cells, list) and isinstance(data.get("metadata", {}), dict) and all(
+        isinstance(c, dict) and isinstance(c.get("cell_type"), str) and (
+            isinstance(c.get("source"), str)
+            or isinstance(c.get("source"), list) and all(isinstance(line, str) for line in c["source"]))
+        for c in cells)
+
+
+def read_regular_file(path, limit):
+    """Up to ``limit`` bytes of the regular file at ``path``; OSError for a symbolic link or anything else.
+
+    A submission that is a link (say to the grader's own copy of the solutions) or a FIFO (which
+    would block the grader) is refused before it is read.
+    """
+    fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
     try:
-        with open(path, "rb") as f:
-            raw = f.read(MAX_NOTEBOOK_BYTES + 1)
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            raise OSError(0, "it is not a regular file")
+        with os.fdopen(os.dup(fd), "rb") as f:
+            return f.read(limit)
+    finally:
+        os.close(fd)
+
+
+def read_notebook(path):
+    """(notebook, None), (notebook, note) or (None, message) for the notebook file at ``path``; see read_notebook_text."""
+    try:
+        raw = read_regular_file(path, MAX_NOTEBOOK_BYTES + 1)
     except OSError as exc:
-        return None, f"cannot read the notebook {path}: {exc.strerror}"
+        why = "it is a symbolic link" if exc.errno == errno.ELOOP else exc.strerror
+        return None, f"cannot read the notebook {Path(path).name}: {why}; submit the notebook file itself"
     if len(raw) > MAX_NOTEBOOK_BYTES:
         return None, f"the notebook is larger than {MAX_NOTEBOOK_BYTES // 2**20} MiB; clear its outputs and submit again"
     return read_notebook_text(raw.decode("utf-8", errors="replace"))
@@ -64,3 +113,12 @@ def exercise_of(nb):
     meta = nb.metadata.get("grading") if nb is not None else None
     exercise = meta.get("exercise") if isinstance(meta, dict) else None
     return exercise if isinstance(exercise, str) else None
+
+
+def printable(text):
+    """Text safe for results.json and CSV: lone surrogates (undecodable file names, hostile strings) become U+FFFD.
+
+    >>> printable("bad\\udcffname")
+    'bad\\ufffdname'
+    """
+    return SURROGATES.sub("\ufffd", text) if isinstance(text, str) else text

@@ -1,15 +1,18 @@
 """The child process that runs a student's code for one question. Run as a script, never imported.
 
-A small fork server, started with ``python -I -S`` (no site), adds the parent's library folders
-to sys.path, imports numpy once and forks one child per question. A child imports only the
-standard library and numpy (plus the modules the submission imports, from an
-allow-list, before the sandbox closes). It gets one JSON request, confines itself
-(resource limits; when started as root: chroot into an empty directory and an unprivileged uid),
-runs the needed statements, calls the function on each case's inputs and writes one JSON line
-prefixed by the per-run token to its original stdout. It never sees expected values.
+A small fork server, started with ``python -I -S`` (no site), adds numpy's folder to sys.path,
+imports numpy once and forks one child per question. A child gets one JSON request, sets its
+resource limits, imports the allowed modules the submission names (numpy and a few standard
+ones: not the book's ``rigidbody``, scipy or sympy, which would answer the questions), then,
+when started as root, leaves the network (a new, empty network namespace), chroots into an
+empty directory and drops to an unprivileged uid. It runs the needed statements, calls the
+function on each case's inputs and writes one JSON line prefixed by the per-run token to its
+original stdout. It never sees expected values, so what it reports can only be its own answers.
 """
 
+import ast
 import builtins
+import ctypes
 import json
 import linecache
 import os
@@ -20,8 +23,16 @@ import traceback
 np = None  # numpy, imported in serve() once sys.path holds the parent's library folders
 
 #: Packages a submission may import; they are imported before the sandbox closes (chroot hides the disk).
+#: The rules of the exercises: numpy, not the book's rigidbody (nor scipy or sympy, which do the same work).
 ALLOWED_PACKAGES = ("numpy", "math", "cmath", "functools", "itertools", "collections", "operator", "fractions",
-                    "numbers", "typing", "dataclasses", "random", "statistics", "decimal", "rigidbody", "scipy", "sympy")
+                    "numbers", "typing", "dataclasses", "random", "statistics", "decimal")
+
+#: What a failed import is told.
+IMPORT_RULE = ("while grading, code can import only " + ", ".join(ALLOWED_PACKAGES)
+               + " (and modules built into Python); the exercises' rules ask for numpy, not rigidbody")
+
+#: unshare(2) flags: a new network namespace (no interfaces but a down loopback) and a new IPC namespace.
+CLONE_NEWNET, CLONE_NEWIPC = 0x40000000, 0x08000000
 
 
 #: The uid and gid of nobody, used when a fresh uid cannot be taken.
@@ -29,8 +40,10 @@ NOBODY = 65534
 
 
 def preimport(modules):
+    """Import the allowed modules a submission names (public ones only: no ``_private`` or ``__main__``)."""
     for name in modules:
-        if name.split(".")[0] in ALLOWED_PACKAGES:
+        parts = name.split(".")
+        if parts[0] in ALLOWED_PACKAGES and not any(part.startswith("_") for part in parts):
             try:
                 __import__(name)
             except Exception:  # the submission's own import statement will report it
@@ -44,14 +57,24 @@ def limit(kind, value):
         pass
 
 
-def confine(box):
-    """Resource limits, then (as root) chroot and drop to an unprivileged uid, then no new processes."""
+def set_limits(box):
+    """CPU seconds, address space, file size and no core dumps: set before anything is imported."""
     cpu = int(box["cpu_seconds"])
     resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1))
     limit(resource.RLIMIT_AS, int(box["memory_bytes"]))
     limit(resource.RLIMIT_FSIZE, int(box["output_bytes"]))
     limit(resource.RLIMIT_CORE, 0)
+
+
+def leave_network():
+    """A new empty network and IPC namespace (root only; where the kernel refuses, the host's stay)."""
+    ctypes.CDLL(None, use_errno=True).unshare(CLONE_NEWNET | CLONE_NEWIPC)
+
+
+def confine(box):
+    """(As root) no network, chroot and an unprivileged uid; then no new processes and few files."""
     if box.get("chroot"):
+        leave_network()
         os.chroot(box["chroot"])
         os.chdir("/")
         os.setgroups([])
@@ -92,7 +115,8 @@ def to_json(value, depth=0):
 def describe(exc):
     frames = traceback.extract_tb(exc.__traceback__)
     where = next((f" ({f.filename} line {f.lineno})" for f in reversed(frames) if f.filename.startswith("<cell")), "")
-    return f"{type(exc).__name__}: {str(exc)[:500]}{where}"
+    rule = f"; {IMPORT_RULE}" if isinstance(exc, ImportError) else ""
+    return f"{type(exc).__name__}: {str(exc)[:500]}{where}{rule}"
 
 
 def run(request):
@@ -102,7 +126,8 @@ def run(request):
         lines = st["source"].splitlines(True)
         linecache.cache[st["filename"]] = (len(st["source"]), None, lines, st["filename"])
         try:
-            code = compile("\n" * (st["lineno"] - 1) + st["source"], st["filename"], "exec")
+            tree = ast.parse(st["source"], st["filename"])
+            code = compile(ast.increment_lineno(tree, st["lineno"] - 1), st["filename"], "exec")
             exec(code, namespace)
         except BaseException as exc:  # noqa: B036 - sys.exit and KeyboardInterrupt cost only this statement
             problems.append(f"{st['filename']} line {st['lineno']} failed: {describe(exc)}")
@@ -126,11 +151,20 @@ def run(request):
 def answer(request):
     """Confine this process, run the submission for one question, write the token-framed reply to stdout."""
     out = os.fdopen(os.dup(1), "w")
+    set_limits(request["sandbox"])
     preimport(request["preimport"])
     confine(request["sandbox"])
     reply = run(request)
     out.write("\n" + request["token"] + json.dumps(reply) + "\n")
     out.flush()
+
+
+def open_descriptors():
+    """This process's open file descriptors (all of them, however high the limit lets them go)."""
+    try:
+        return sorted(int(fd) for fd in os.listdir("/proc/self/fd"))
+    except OSError:
+        return range(resource.getrlimit(resource.RLIMIT_NOFILE)[0])
 
 
 def child(job):
@@ -140,7 +174,12 @@ def child(job):
         for fd, path in ((1, job["stdout"]), (2, job["stderr"])):
             os.dup2(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600), fd)
         os.dup2(null, 0)
-        os.closerange(3, 4096)
+        for fd in open_descriptors():
+            if fd > 2:
+                try:
+                    os.close(fd)
+                except OSError:  # the directory listing's own descriptor, already closed
+                    pass
         answer(job["request"])
         sys.stdout.flush()
     finally:

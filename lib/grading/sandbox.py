@@ -3,8 +3,9 @@
 Children are forked by a fork server, ``python -I -S runner.py`` with a minimal environment
 (numpy imported once); each gets the statements, the target name and the cases' inputs as
 JSON, and its answer is the last line of its stdout file that starts with a random per-run token. Limits: CPU seconds and a wall-clock timeout, address
-space, output size, no new processes; as root also chroot into an empty directory and a
-fresh unprivileged uid, so the repository (solutions, specs, the grader) is out of its reach.
+space, output size, no new processes; as root also an empty network namespace, a chroot into
+an empty directory and a fresh unprivileged uid, so the repository (solutions, specs, the
+grader) and the network are out of its reach.
 
 Without root (a student grading their own notebook, an instructor's own account) there is no
 chroot and no change of uid: the child keeps its limits and its separate process, and answers
@@ -66,13 +67,9 @@ class Run:
 
 
 def library_path():
-    """The folders holding numpy and rigidbody (submissions may import rigidbody, as students can)."""
-    folders = []
-    for name in ("numpy", "rigidbody"):
-        spec = importlib.util.find_spec(name)
-        if spec and spec.origin:
-            folders.append(str(Path(spec.origin).parent.parent))
-    return list(dict.fromkeys(folders))
+    """The folder holding numpy: the one package outside the standard library that children may import."""
+    spec = importlib.util.find_spec("numpy")
+    return [str(Path(spec.origin).parent.parent)]
 
 
 def child_env():
