@@ -2,6 +2,7 @@
 
 import json
 import os
+from pathlib import Path
 
 import nbformat
 import numpy as np
@@ -131,3 +132,43 @@ def test_self_check_prints_the_failing_public_case_and_raises_while_unanswered(c
 
     with pytest.raises(NotImplementedError, match="q1: skew is not implemented yet"):
         check("q1", unanswered, exercise="ex02-angular-velocity")
+
+
+@needs_root
+def test_child_has_no_network():
+    import socket
+
+    listener = socket.socket()
+    listener.bind(("127.0.0.1", 0))
+    listener.listen()
+    port = listener.getsockname()[1]
+    source = ("import sys, struct\ndef f():\n    libc = sys.modules['ctypes'].CDLL(None, use_errno=True)\n"
+              "    s = libc.socket(2, 1, 0)\n"
+              f"    addr = struct.pack('<HH4s8x', 2, {port} >> 8 | ({port} & 255) << 8, bytes([127, 0, 0, 1]))\n"
+              "    return [s >= 0, libc.connect(s, addr, 16) == 0]")
+    with listener:
+        run = run_function(source, modules=["struct"])
+    assert run.results == [{"value": [1.0, 0.0]}]
+
+
+def test_long_chains_and_long_cells_are_extracted_in_one_pass():
+    chain = "x0 = 1\n" + "".join(f"x{i} = x{i - 1}\n" for i in range(1, 10000)) + "def f():\n    return x9999\n"
+    assert run_function(chain).results == [{"value": 1.0}]
+    program = extract(["".join(f"c{i} = {i}\n" for i in range(100000)) + "def g():\n    return c7"])
+    assert [s.source for s in program.needed_by("g")] == ["c7 = 7", "def g():\n    return c7"]
+
+
+def test_statements_are_cut_at_the_parser_s_line_ends():
+    program = extract(["import numpy as np, rigidbody\r@staticmethod\rdef f():\r    return 1\rwhile True:\r    pass"])
+    assert [s.source for s in program.statements] == ["import numpy as np", "import rigidbody", "@staticmethod\ndef f():\n    return 1"]
+
+
+def test_a_fifo_and_an_undecodable_file_name_cost_only_their_rows(tmp_path):
+    from grading.batch import grade_folder
+
+    os.mkfifo(tmp_path / "fifo.ipynb")
+    honest = (Path(__file__).parent / "grading_corpus" / "honest.ipynb").read_bytes()
+    (tmp_path / os.fsdecode(b"caf\xe9.ipynb")).write_bytes(honest)
+    rows = grade_folder(tmp_path, "ex02-angular-velocity", tmp_path / "grades.csv")
+    assert [(r[0], r[1]) for r in rows] == [("caf\ufffd.ipynb", 10.0), ("fifo.ipynb", 0.0)]
+    assert "not a regular file" in rows[1][-1] and (tmp_path / "grades.csv").read_text().count("\n") == 3
