@@ -25,12 +25,13 @@ def all_cases():
 
 
 def stubs(question, case, expected):
-    """What a trivial answer returns: zeros, the identity, the input unchanged."""
+    """What a trivial answer returns: zeros, the identity, any one of the inputs unchanged."""
     n = expected.shape[-1] if expected.ndim == 2 else 3
     yield "zeros", np.zeros_like(expected)
     yield "identity", np.eye(n)
-    if question.kind == "function" and case.args:
-        yield "the input", as_argument(case.args[0])
+    for k, arg in enumerate(case.args if question.kind == "function" else ()):
+        if isinstance(arg, list):
+            yield f"input {k + 1}", as_argument(arg)
 
 
 @pytest.mark.parametrize("question, case, expected", list(all_cases()))
@@ -50,13 +51,34 @@ def test_master_scores_full_marks_and_exercise_scores_zero(exercise):
     assert all("NotImplementedError" in t["output"] or "not found" in t["output"] for t in blank["tests"])
 
 
+#: Trivial submissions graded end to end: every function returns this (values are the identity).
+STUB_BODIES = {"the input returned": "return args[0]", "the identity": "return np.eye(3)"}
+
+
+def stub_notebook(path, exercise, body):
+    cells = ["import numpy as np"] + [
+        f"def {q.name}(*args):\n    {body}" if q.kind == "function" else f"{q.name} = np.eye(3)"
+        for q in load_spec(exercise).questions]
+    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells]), path)
+    return path
+
+
+def case_lines(test):
+    return [line for line in test["output"].splitlines() if line.startswith(("  passed: ", "  FAILED: "))]
+
+
+@pytest.mark.parametrize("stub", STUB_BODIES)
 @pytest.mark.parametrize("exercise", EXERCISES)
-def test_hidden_outputs_never_show_expected_values(exercise):
-    wrong = grade_notebook(exercises_dir() / f"{exercise}.ipynb")
-    for test in wrong["tests"]:
+def test_trivial_submissions_fail_every_case_and_hidden_outputs_never_show_expected_values(exercise, stub, tmp_path):
+    graded = grade_notebook(stub_notebook(tmp_path / "stub.ipynb", exercise, STUB_BODIES[stub]), exercise)
+    assert graded["score"] == 0
+    cases = sum(len(q.all_cases()) for q in load_spec(exercise).questions)
+    lines = [line for test in graded["tests"] for line in case_lines(test)]
+    assert len(lines) == cases and all(line.startswith("  FAILED: ") for line in lines)
+    for test in graded["tests"]:
         assert test["visibility"] in ("visible", "hidden", "after_published")
         if test["visibility"] != "visible":
-            assert "expected [" not in test["output"] and not re.search(r"\d\.\d{4}", test["output"])
+            assert "expected" not in test["output"] and not re.search(r"\d\.\d{4}", test["output"])
 
 
 def test_regenerated_exercises_equal_the_committed_ones(tmp_path):
