@@ -163,12 +163,13 @@ def test_statements_are_cut_at_the_parser_s_line_ends():
     assert [s.source for s in program.statements] == ["import numpy as np", "import rigidbody", "@staticmethod\ndef f():\n    return 1"]
 
 
-def test_a_fifo_and_an_undecodable_file_name_cost_only_their_rows(tmp_path):
+def test_a_fifo_an_undecodable_name_and_a_formula_name_cost_only_their_rows(tmp_path):
     from grading.batch import grade_folder
 
     os.mkfifo(tmp_path / "fifo.ipynb")
     honest = (Path(__file__).parent / "grading_corpus" / "honest.ipynb").read_bytes()
     (tmp_path / os.fsdecode(b"caf\xe9.ipynb")).write_bytes(honest)
+    (tmp_path / "=HYPERLINK(0).ipynb").write_bytes(honest)
     rows = grade_folder(tmp_path, "ex02-angular-velocity", tmp_path / "grades.csv")
-    assert [(r[0], r[1]) for r in rows] == [("caf\ufffd.ipynb", 10.0), ("fifo.ipynb", 0.0)]
-    assert "not a regular file" in rows[1][-1] and (tmp_path / "grades.csv").read_text().count("\n") == 3
+    assert [(r[0], r[1]) for r in rows] == [("'=HYPERLINK(0).ipynb", 10.0), ("caf\ufffd.ipynb", 10.0), ("fifo.ipynb", 0.0)]
+    assert "not a regular file" in rows[2][-1] and (tmp_path / "grades.csv").read_text().count("\n") == 4

@@ -9,6 +9,20 @@ from .notebook import printable
 from .spec import load_spec
 
 
+#: A spreadsheet reads a cell that starts with one of these as a formula (CSV injection).
+FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+
+
+def cell_text(text):
+    """A submission's name or message as a CSV cell: printable, and never read as a formula.
+
+    >>> cell_text("=HYPERLINK(0).ipynb")
+    "'=HYPERLINK(0).ipynb"
+    """
+    text = printable(text)
+    return "'" + text if text.startswith(FORMULA_STARTS) else text
+
+
 def grade_one(path, exercise, limits):
     try:
         return grade_notebook(path, exercise, limits), ""
@@ -40,13 +54,13 @@ def grade_folder(folder, exercise, csv_path, jobs=2, limits=None):
     header = ["submission", "score", "max_score"] + [q.id for q in spec.questions] + ["error"]
     rows = []
     for path, (results, error) in zip(paths, outcomes):
-        name = printable(path.name)
+        name = cell_text(path.name)
         if results is None:
-            rows.append([name, 0.0, spec.max_score] + [0.0] * len(spec.questions) + [printable(error)])
+            rows.append([name, 0.0, spec.max_score] + [0.0] * len(spec.questions) + [cell_text(error)])
             continue
         scores = question_scores(spec, results)
         rows.append([name, results["score"], spec.max_score] + [scores[q.id] for q in spec.questions]
-                    + [error_text(results)])
+                    + [cell_text(error_text(results))])
     with open(csv_path, "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(header)

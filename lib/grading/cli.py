@@ -23,10 +23,10 @@ def pick_submission(path, exercise):
 
 
 def cmd_grade(args):
-    warm_up()
     from .grader import error_results, grade_notebook, write_results
 
     try:
+        warm_up()
         submission, problem = pick_submission(args.submission, args.exercise)
         results = error_results(problem) if problem else grade_notebook(submission, args.exercise, Limits(args.cpu_seconds))
     except Exception as exc:  # results.json is written whatever happens
