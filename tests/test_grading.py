@@ -173,3 +173,8 @@ def test_a_fifo_an_undecodable_name_and_a_formula_name_cost_only_their_rows(tmp_
     rows = grade_folder(tmp_path, "ex02-angular-velocity", tmp_path / "grades.csv")
     assert [(r[0], r[1]) for r in rows] == [("'=HYPERLINK(0).ipynb", 10.0), ("caf\ufffd.ipynb", 10.0), ("fifo.ipynb", 0.0)]
     assert "not a regular file" in rows[2][-1] and (tmp_path / "grades.csv").read_text().count("\n") == 4
+
+
+def test_children_and_their_fork_server_are_not_dumpable():
+    run = run_function("import sys\ndef f():\n    return sys.modules['ctypes'].CDLL(None).prctl(3)")
+    assert run.results == [{"value": 0.0}]

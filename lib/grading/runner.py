@@ -34,6 +34,10 @@ IMPORT_RULE = ("while grading, code can import only " + ", ".join(ALLOWED_PACKAG
 #: unshare(2) flags: a new network namespace (no interfaces but a down loopback) and a new IPC namespace.
 CLONE_NEWNET, CLONE_NEWIPC = 0x40000000, 0x08000000
 
+#: prctl(2) option: a process that is not "dumpable" cannot be ptraced, nor its /proc/<pid>/mem read,
+#: by processes of the same uid (it matters when the grader does not run as root).
+PR_SET_DUMPABLE = 4
+
 
 #: The uid and gid of nobody, used when a fresh uid cannot be taken.
 NOBODY = 65534
@@ -68,7 +72,9 @@ def set_limits(box):
 
 def leave_network():
     """A new empty network and IPC namespace (root only; where the kernel refuses, the host's stay)."""
-    ctypes.CDLL(None, use_errno=True).unshare(CLONE_NEWNET | CLONE_NEWIPC)
+    unshare = getattr(ctypes.CDLL(None), "unshare", None)  # Linux only
+    if unshare:
+        unshare(CLONE_NEWNET | CLONE_NEWIPC)
 
 
 def confine(box):
@@ -192,6 +198,9 @@ def serve():
     For each job it writes the child's pid, then (when the child is gone) its exit code.
     """
     global np
+    prctl = getattr(ctypes.CDLL(None), "prctl", None)  # Linux only; inherited by every child
+    if prctl:
+        prctl(PR_SET_DUMPABLE, 0)
     setup = json.loads(sys.stdin.readline())
     sys.path.extend(setup["path"])
     import numpy as np

@@ -8,13 +8,20 @@ an empty directory and a fresh unprivileged uid, so the repository (solutions, s
 grader) and the network are out of its reach.
 
 Without root (a student grading their own notebook, an instructor's own account) there is no
-chroot and no change of uid: the child keeps its limits and its separate process, and answers
-are still compared only here, but it can read what the user can read, solutions included, and
-signal the user's processes. Grade untrusted submissions as root: in a container, or on
-Gradescope, which runs the autograder as root.
+chroot, no change of uid and no network namespace: the child keeps its limits and its separate
+process, the grader and the fork server are not dumpable (no ptrace, no /proc/<pid>/mem by the
+same uid), and answers are still compared only here; but the child can read what the user can
+read, solutions included, reach the network, and signal the user's processes (kill the grader:
+then no results.json). Grade untrusted submissions as root: in a container, or on Gradescope,
+which runs the autograder as root.
+
+What the child reports can only be its own answers: it never sees an expected value, so a
+forged reply (it can find the per-run token in its own memory) claims nothing it could not
+return. It does see the cases' inputs, hidden ones included, and its error messages are shown.
 """
 
 import atexit
+import ctypes
 import importlib.util
 import itertools
 import json
@@ -64,6 +71,18 @@ class Run:
     problems: list = field(default_factory=list)
     missing: bool = False
     failure: str = ""
+
+
+def not_dumpable():
+    """Make this process (the grader's command line) unreadable to its children when they share its uid.
+
+    Without root a child runs as the grader's own user; a process that is not dumpable cannot be
+    ptraced, nor its memory read through /proc, by such processes (prctl PR_SET_DUMPABLE, Linux).
+    """
+    try:
+        ctypes.CDLL(None).prctl(4, 0)
+    except (OSError, AttributeError):  # not Linux
+        pass
 
 
 def library_path():
