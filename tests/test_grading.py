@@ -178,3 +178,13 @@ def test_a_fifo_an_undecodable_name_and_a_formula_name_cost_only_their_rows(tmp_
 def test_children_and_their_fork_server_are_not_dumpable():
     run = run_function("import sys\ndef f():\n    return sys.modules['ctypes'].CDLL(None).prctl(3)")
     assert run.results == [{"value": 0.0}]
+
+
+@needs_root
+def test_a_child_that_cannot_confine_itself_runs_nothing_and_says_why(monkeypatch):
+    import grading.sandbox as sandbox
+
+    settings = sandbox.sandbox_settings
+    monkeypatch.setattr(sandbox, "sandbox_settings", lambda workdir, limits: {**settings(workdir, limits), "chroot": "/no/such/jail"})
+    run = run_function("def f():\n    return 1")
+    assert run.results == [] and run.failure.startswith("the grader could not confine the child process")

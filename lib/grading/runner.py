@@ -42,6 +42,9 @@ PR_SET_DUMPABLE = 4
 #: The uid and gid of nobody, used when a fresh uid cannot be taken.
 NOBODY = 65534
 
+#: The exit code of a child that could not confine itself (EX_OSERR); it ran no submitted code.
+CONFINE_FAILED = 71
+
 
 def preimport(modules):
     """Import the allowed modules a submission names (public ones only: no ``_private`` or ``__main__``)."""
@@ -159,7 +162,10 @@ def answer(request):
     out = os.fdopen(os.dup(1), "w")
     set_limits(request["sandbox"])
     preimport(request["preimport"])
-    confine(request["sandbox"])
+    try:
+        confine(request["sandbox"])
+    except BaseException:  # noqa: B036 - never run a submission unconfined; the parent names this exit code
+        os._exit(CONFINE_FAILED)
     reply = run(request)
     out.write("\n" + request["token"] + json.dumps(reply) + "\n")
     out.flush()

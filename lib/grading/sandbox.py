@@ -49,6 +49,9 @@ OUTPUT_BYTES = 8 * 1024**2
 UID_BASE, UID_COUNT = 61000, 4000
 _uids = itertools.count(secrets.randbelow(UID_COUNT))
 
+#: The exit code of a child that could not confine itself (runner.CONFINE_FAILED).
+CONFINE_FAILED = 71
+
 #: Environment variables passed through to the child (OpenBLAS needs these on some CPUs).
 PASSED_ENV = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
 
@@ -117,6 +120,9 @@ def describe_exit(code, limits):
         if sig == signal.SIGXFSZ:
             return "stopped: it printed more than the output limit"
         return f"the child process was killed by signal {signal.Signals(sig).name}"
+    if code == CONFINE_FAILED:
+        return ("the grader could not confine the child process (chroot, uid or limits refused), so it ran "
+                "nothing: grade as root with the usual capabilities (CAP_SYS_CHROOT, CAP_SETUID), or as a normal user")
     return (f"the child process exited (code {code}) before reporting any result: "
             "does the code call sys.exit(), os._exit() or exit() at import, or crash the interpreter?")
 
