@@ -188,3 +188,8 @@ def test_a_child_that_cannot_confine_itself_runs_nothing_and_says_why(monkeypatc
     monkeypatch.setattr(sandbox, "sandbox_settings", lambda workdir, limits: {**settings(workdir, limits), "chroot": "/no/such/jail"})
     run = run_function("def f():\n    return 1")
     assert run.results == [] and run.failure.startswith("the grader could not confine the child process")
+
+
+def test_many_unparsable_cells_are_counted_not_listed():
+    program = extract(["def f(:"] * 1000 + ["x = 1"])
+    assert len(program.problems) == 11 and program.problems[-1] == "... and 990 more code cells that do not parse were skipped"

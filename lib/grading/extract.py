@@ -129,17 +129,24 @@ def used_names(node):
     return frozenset(sub.id for sub in ast.walk(node) if isinstance(sub, ast.Name))
 
 
+#: How many unparsable cells are described one by one; the rest are counted.
+SHOWN_PROBLEMS = 10
+
+
 def extract(sources):
     """The Program of a list of code-cell sources; unparsable cells are reported in ``problems``."""
-    program = Program()
+    program, unparsable = Program(), 0
     for index, source in enumerate(sources, start=1):
         filename = f"<cell {index}>"
         text = strip_magics(source)
         try:
             tree = ast.parse(text, filename=filename)
         except (SyntaxError, ValueError, RecursionError, MemoryError) as exc:
+            unparsable += 1
             where = f" line {exc.lineno}" if getattr(exc, "lineno", None) else ""
-            program.problems.append(f"code cell {index} was skipped: it does not parse ({type(exc).__name__}{where}: {getattr(exc, 'msg', exc)})")
+            if unparsable <= SHOWN_PROBLEMS:
+                program.problems.append(f"code cell {index} was skipped: it does not parse "
+                                        f"({type(exc).__name__}{where}: {str(getattr(exc, 'msg', exc))[:200]})")
             continue
         lines = None
         for node in (single for top in tree.body for single in one_import_each(top)):
@@ -155,6 +162,8 @@ def extract(sources):
                 segment = source_segment(lines, start, 0 if decorators else node.col_offset, node.end_lineno, node.end_col_offset)
             modules = imported_modules(node)
             program.statements.append(Statement(segment, filename, start, names, used_names(node) - set(names), modules))
+    if unparsable > SHOWN_PROBLEMS:
+        program.problems.append(f"... and {unparsable - SHOWN_PROBLEMS} more code cells that do not parse were skipped")
     return program
 
 

@@ -88,7 +88,7 @@ def lookalike_note(names):
 def not_found_message(question, program):
     what = f"a function `def {question.name}(...)`" if question.kind == "function" else f"a variable `{question.name} = ...`"
     found = sorted({n for s in program.statements for n in s.names})
-    shown = ", ".join(found[:SHOWN_NAMES]) + (f" and {len(found) - SHOWN_NAMES} more" if len(found) > SHOWN_NAMES else "")
+    shown = ", ".join(n if len(n) <= 40 else n[:40] + "..." for n in found[:SHOWN_NAMES]) + (f" and {len(found) - SHOWN_NAMES} more" if len(found) > SHOWN_NAMES else "")
     return (f"{question.id}: expected {what} in the notebook, but none was found (defined names: "
             f"{shown or 'none'}). Keep the name the exercise gives.{lookalike_note(found)}")
 

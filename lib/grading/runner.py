@@ -20,7 +20,7 @@ import resource
 import sys
 import traceback
 
-np = None  # numpy, imported in serve() once sys.path holds the parent's library folders
+np = None  # numpy, imported in serve() once sys.path holds numpy's folder
 
 #: Packages a submission may import; they are imported before the sandbox closes (chroot hides the disk).
 #: The rules of the exercises: numpy, not the book's rigidbody (nor scipy or sympy, which do the same work).
