@@ -38,7 +38,7 @@ def test_zip_holds_setup_runner_pinned_requirements_grader_and_master(autograder
 def run_autograder(autograder_zip, root, submissions):
     with zipfile.ZipFile(autograder_zip) as zf:
         zf.extractall(root / "source")
-    (root / "submission").mkdir()
+    (root / "submission").mkdir(exist_ok=True)
     for name in submissions:
         shutil.copy(CORPUS / name, root / "submission" / name)
     env = {"PATH": f"{Path(sys.executable).parent}:/usr/bin:/bin", "GRADING_AUTOGRADER_ROOT": str(root)}
@@ -75,3 +75,10 @@ def test_batch_command_writes_one_row_per_submission(tmp_path):
     assert [float(r["score"]) for r in rows] == [10, 0, 8]
     assert list(rows[0]) == ["submission", "score", "max_score", "q1", "q2", "q3", "q4", "q5", "error"]
     assert float(rows[2]["q1"]) == 0 and float(rows[2]["q2"]) == 2 and "not JSON" in rows[1]["error"]
+
+
+def test_run_autograder_refuses_a_submission_that_links_to_its_solutions(autograder_zip, tmp_path):
+    (tmp_path / "submission").mkdir()
+    (tmp_path / "submission" / f"{EXERCISE}.ipynb").symlink_to(tmp_path / "source" / "solutions" / f"{EXERCISE}.ipynb")
+    results = run_autograder(autograder_zip, tmp_path, [])
+    assert results["score"] == 0 and "symbolic link" in results["output"]
