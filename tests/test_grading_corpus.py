@@ -81,3 +81,12 @@ def test_results_json_is_written_for_unreadable_submissions(tmp_path):
     main(["grade", str(CORPUS / "invalid_json.ipynb"), "--exercise", "ex02-angular-velocity", "--out", str(out)])
     results = json.loads(out.read_text())
     assert results["score"] == 0 and len(results["tests"]) > 0 and all(t["status"] == "failed" for t in results["tests"])
+
+
+@pytest.mark.parametrize("name", ["symlink_to_master.ipynb", "deep_json.ipynb", "huge_outputs.ipynb", "metadata_other_exercise.ipynb"])
+def test_grade_writes_strict_json_results_for_hostile_submissions(tmp_path, name):
+    out = tmp_path / "results.json"
+    main(["grade", str(CORPUS / name), "--exercise", "ex02-angular-velocity", "--out", str(out)])
+    text = out.read_text(encoding="utf-8")
+    results = json.loads(text)
+    assert results["score"] == MANIFEST[name]["score"] and "\\ud" not in text and len(results["tests"]) == 15
