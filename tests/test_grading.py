@@ -193,3 +193,13 @@ def test_a_child_that_cannot_confine_itself_runs_nothing_and_says_why(monkeypatc
 def test_many_unparsable_cells_are_counted_not_listed():
     program = extract(["def f(:"] * 1000 + ["x = 1"])
     assert len(program.problems) == 11 and program.problems[-1] == "... and 990 more code cells that do not parse were skipped"
+
+
+def test_a_fork_server_that_died_while_idle_costs_no_question():
+    import grading.sandbox as sandbox
+
+    sandbox.warm_up()
+    for server in list(sandbox._servers):
+        server.proc.kill()
+        server.proc.wait()
+    assert run_function("def f():\n    return 3").results == [{"value": 3.0}]

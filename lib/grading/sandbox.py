@@ -145,6 +145,10 @@ def parse_reply(text, token, n_cases):
     return Run(results, problems, bool(reply.get("missing")))
 
 
+class ServerGone(Exception):
+    """A fork server had stopped (killed, out of memory) before it started the child for a job."""
+
+
 class ForkServer:
     """A running ``runner.py``: it forks one child per question, so numpy is imported only once."""
 
@@ -176,9 +180,15 @@ class ForkServer:
         return int(line)
 
     def run(self, job, wall_seconds):
-        """Fork a child for ``job``, wait at most ``wall_seconds``; (exit code, timed out)."""
-        self.send(job)
-        pid = self.receive()
+        """Fork a child for ``job``, wait at most ``wall_seconds``; (exit code, timed out).
+
+        ServerGone if the server had stopped before the child started (the job can go elsewhere).
+        """
+        try:
+            self.send(job)
+            pid = self.receive()
+        except (OSError, EOFError) as exc:
+            raise ServerGone from exc
         code = self.receive(wall_seconds)
         if code is not None:
             return code, False
@@ -205,12 +215,21 @@ def acquire():
         return _idle.get()
 
 
+def discard(server):
+    if server in _servers:
+        _servers.remove(server)
+
+
+def fresh_server():
+    server = ForkServer()
+    _servers.append(server)
+    return server
+
+
 def warm_up(count=1):
     """Start fork servers ahead of need, so their numpy import overlaps the parent's own work."""
     while len(_servers) < count:
-        server = ForkServer()
-        _servers.append(server)
-        _idle.put(server)
+        _idle.put(fresh_server())
 
 
 @atexit.register
@@ -233,9 +252,14 @@ def run_question(statements, target, kind, cases, preimport, limits=None):
         job = {"request": request, "stdout": out_path, "stderr": os.path.join(workdir, "stderr")}
         server = acquire()
         try:
-            code, timed_out = server.run(job, limits.wall_seconds)
-        except (OSError, EOFError, ValueError):
-            _servers.remove(server)
+            try:
+                code, timed_out = server.run(job, limits.wall_seconds)
+            except ServerGone:  # it died while idle: this question never started, so run it on a fresh one
+                discard(server)
+                server = fresh_server()
+                code, timed_out = server.run(job, limits.wall_seconds)
+        except (OSError, EOFError, ValueError, ServerGone):
+            discard(server)
             return Run(failure="the grader's child process could not be run (the fork server stopped)")
         _idle.put(server)
         if timed_out:
