@@ -69,4 +69,6 @@ sphinx:
     math_eqref_format: "({number})"
     bibtex_reference_style: author_year
     nb_execution_show_tb: true
+    # one output box for all the text a cell prints (stdout and stderr merged in order)
+    nb_merge_streams: true
     suppress_warnings: []
