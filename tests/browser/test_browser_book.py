@@ -149,24 +149,21 @@ def cross_references(visit, site, pages, kind):
     return refs
 
 
-def by_target_page(refs):
-    """Cross-references ordered by the page they lead to, so that each page is loaded once."""
-    return sorted(refs.items(), key=lambda item: urldefrag(item[0]))
+def followed(driver, refs):
+    """Follow each cross-reference as a reader does (ordered by target page, so each page loads once).
 
-
-def follow(driver, href):
-    """Follow a link as a reader does; return its target element once MathJax has laid the page out."""
-    driver.get(href)
-    wait_for_math(driver)
-    return driver.find_element(By.ID, urldefrag(href)[1])
+    Yields (target element, once MathJax has laid the page out; a description for messages).
+    """
+    for href, (page, text) in sorted(refs.items(), key=lambda item: urldefrag(item[0])):
+        driver.get(href)
+        wait_for_math(driver)
+        yield driver.find_element(By.ID, urldefrag(href)[1]), f"{page}: {text} -> {href}"
 
 
 def test_equation_references_land_on_the_equation(visit, driver, site, pages):
     refs = cross_references(visit, site, pages, lambda fragment, ids: "math" in ids.get(fragment, ()))
     assert refs, "no {eq} cross-reference in any page of the book"
-    for href, (page, text) in by_target_page(refs):
-        target = follow(driver, href)
-        where = f"{page}: {text} -> {href}"
+    for target, where in followed(driver, refs):
         assert "math" in target.get_attribute("class").split(), where
         assert target.find_elements(By.CSS_SELECTOR, "mjx-container[display='true']"), f"{where}: not a typeset equation"
         assert re.search(r"\(\d+(\.\d+)*\)", target.find_element(By.CLASS_NAME, "eqno").text), f"{where}: no number"
@@ -176,9 +173,7 @@ def test_equation_references_land_on_the_equation(visit, driver, site, pages):
 def test_proposition_references_land_on_the_box(visit, driver, site, pages):
     refs = cross_references(visit, site, pages, lambda fragment, ids: "proof" in ids.get(fragment, ()))
     assert refs, "no {prf:ref} cross-reference to a proposition (or theorem, lemma) box in any page"
-    for href, (page, text) in by_target_page(refs):
-        target = follow(driver, href)
-        where = f"{page}: {text} -> {href}"
+    for target, where in followed(driver, refs):
         assert "admonition" in target.get_attribute("class").split(), f"{where}: not a proposition box"
         assert target.find_element(By.CLASS_NAME, "admonition-title").text, f"{where}: a box without a title"
         assert in_viewport(driver, target), f"{where}: the box is not on screen"
