@@ -38,10 +38,12 @@ launch_buttons:
 
 sphinx:
   # The book's own extensions, in _ext/: notebook_download adds the ".ipynb" entry to each
-  # chapter's download menu; parallel_execution runs the notebooks to execute one per core.
+  # chapter's download menu; parallel_execution runs the notebooks to execute one per core;
+  # tied_equations ties each chapter's displayed equations to its checks again in every build.
   local_extensions:
     notebook_download: _ext
     parallel_execution: _ext
+    tied_equations: _ext
   config:
     # The whole list (this key replaces Jupyter Book's default one): the default extensions
     # less sphinx_thebe, which points every page at a CDN, plus the book's own.
@@ -59,6 +61,7 @@ sphinx:
       - sphinxcontrib.bibtex
       - notebook_download
       - parallel_execution
+      - tied_equations
     # Offline math: MathJax 3 from the built book. `make book` copies it into _mathjax/ (from the
     # django-static-mathjax package), which Sphinx copies to the root of the HTML; a relative
     # mathjax_path is taken relative to _static/, hence the "../".

@@ -1,18 +1,53 @@
 """Executable checks of the book's equations, each named by the equation's label.
 
-The equation-coverage test (tests/test_equation_coverage.py) requires every labelled display
-equation in a chapter to be named as the first argument of one of these calls. The symbolic
-check_equation lives in rigidbody.sym beside the operations it checks; it is re-exported here.
+- :func:`tie` (from :mod:`rigidbody.ties`) holds a display equation, *as the reader sees it*, to
+  what the chapter derived: the TeX is read into sympy and every side compared.
+- :func:`check_equation`, :func:`check_numeric` and :func:`check_property` check the steps of a
+  derivation (a symbolic identity, a numeric agreement, a property).
+
+Every labelled display equation of a chapter is tied, or declared untied in one of its check
+calls with ``untied="why it cannot be read into sympy"`` (a set, a limit, an inequality); the
+coverage test (tests/test_ties.py) counts both.
 """
 
 import numpy as np
+import sympy as sp
 
-from .sym import check_equation
+from .sym import reduce_unit
+from .ties import tie, untied
 
-__all__ = ["check_equation", "check_numeric", "check_property"]
+__all__ = ["tie", "check_equation", "check_numeric", "check_property"]
 
 
-def check_numeric(label, actual, expected, atol=1e-12):
+def check_equation(label, lhs, rhs, unit=None, untied=None):
+    """Assert lhs == rhs symbolically (scalars or matrices); on failure, name the entry that differs.
+
+    ``unit``: a 3-vector of symbols known to have length 1; the difference is reduced modulo
+    |w|^2 = 1 before simplification. ``untied``: the reason the display ``label`` cannot be tied.
+
+    >>> x = sp.symbols("x")
+    >>> check_equation("eq-demo", sp.sin(x)**2 + sp.cos(x)**2, 1)
+    eq-demo: holds symbolically
+    >>> check_equation("eq-demo", sp.Matrix([x, 1]), sp.Matrix([x, 2]))
+    Traceback (most recent call last):
+    ...
+    AssertionError: eq-demo fails: entry (1, 0) of lhs - rhs is -1, not 0
+    """
+    lhs_m, rhs_m = _as_matrix(lhs), _as_matrix(rhs)
+    if lhs_m.shape != rhs_m.shape:
+        raise AssertionError(f"{label} fails: lhs has shape {lhs_m.shape}, rhs has shape {rhs_m.shape}")
+    diff = lhs_m - rhs_m
+    if unit is not None:
+        diff = reduce_unit(diff, unit)
+    for i, j in ((i, j) for i in range(diff.rows) for j in range(diff.cols)):
+        simplified = sp.simplify(diff[i, j])
+        if simplified != 0:
+            raise AssertionError(f"{label} fails: entry ({i}, {j}) of lhs - rhs is {simplified}, not 0")
+    print(f"{label}: holds symbolically")
+    _declare_untied(label, untied)
+
+
+def check_numeric(label, actual, expected, atol=1e-12, untied=None):
     """Assert two numeric arrays agree within ``atol``; on failure, say where and by how much.
 
     >>> check_numeric("eq-demo", [1.0, 2.0], np.array([1.0, 2.0 + 1e-15]))
@@ -26,9 +61,10 @@ def check_numeric(label, actual, expected, atol=1e-12):
         where = tuple(int(i) for i in np.unravel_index(np.argmax(err), err.shape))
         raise AssertionError(f"{label} fails: entry {where} differs by {err[where]:.3g} (atol {atol:g})")
     print(f"{label}: holds numerically (atol {atol:g})")
+    _declare_untied(label, untied)
 
 
-def check_property(label, condition, description):
+def check_property(label, condition, description, untied=None):
     """Assert a property that characterises a definition, e.g. [x] y == x × y.
 
     >>> check_property("eq-demo", 1 + 1 == 2, "one plus one is two")
@@ -37,3 +73,13 @@ def check_property(label, condition, description):
     if not bool(condition):
         raise AssertionError(f"{label} fails: expected {description}")
     print(f"{label}: {description}")
+    _declare_untied(label, untied)
+
+
+def _declare_untied(label, reason):
+    if reason is not None:
+        untied(label, reason)
+
+
+def _as_matrix(value):
+    return value if isinstance(value, sp.MatrixBase) else sp.Matrix([value])

@@ -1,8 +1,9 @@
 """Symbolic twins of the numeric operations, on sympy matrices, for the chapters' derivations.
 
 Book equations: eq-skew ([x] y = x × y), eq-unit-cube ([w]^3 = -[w] when |w| = 1),
-eq-expm-series (the truncated series), eq-rodrigues. check_equation asserts a symbolic identity
-and names the entry that differs (also importable from rigidbody.checks).
+eq-expm-series (the truncated series), eq-rodrigues. The checks that use them are in
+:mod:`rigidbody.checks`; the notation table that reads the book's TeX into them is
+:mod:`rigidbody.notation`.
 """
 
 import sympy as sp
@@ -82,6 +83,21 @@ def rotation_zyx(alpha, beta, gamma):
     Ry = sp.Matrix([[cb, 0, sb], [0, 1, 0], [-sb, 0, cb]])
     Rx = sp.Matrix([[1, 0, 0], [0, cg, -sg], [0, sg, cg]])
     return Rz * Ry * Rx
+
+
+def rot(axis, theta):
+    """Rot(axis, theta) by the book's geometry (eq-rot-geometric): the part along the axis is kept and
+    the part across it turned, a a^T + cos(theta) (I - a a^T) + sin(theta) [a]. ``axis`` must have length 1.
+
+    >>> rot(sp.Matrix([0, 0, 1]), sp.pi / 2)
+    Matrix([
+    [0, -1, 0],
+    [1,  0, 0],
+    [0,  0, 1]])
+    """
+    a = sp.Matrix(axis)
+    along = a * a.T
+    return along + sp.cos(theta) * (sp.eye(3) - along) + sp.sin(theta) * skew(a)
 
 
 def rodrigues(omega_hat, theta):
@@ -167,34 +183,3 @@ def reduce_trig(expr, angles):
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(reduce_one)
     return reduce_one(sp.sympify(expr))
-
-
-def check_equation(label, lhs, rhs, unit=None):
-    """Assert lhs == rhs symbolically (scalars or matrices); on failure, name the entry that differs.
-
-    ``unit``: a 3-vector of symbols known to have length 1; the difference is reduced modulo
-    |w|^2 = 1 before simplification.
-
-    >>> x = sp.symbols("x")
-    >>> check_equation("eq-demo", sp.sin(x)**2 + sp.cos(x)**2, 1)
-    eq-demo: holds symbolically
-    >>> check_equation("eq-demo", sp.Matrix([x, 1]), sp.Matrix([x, 2]))
-    Traceback (most recent call last):
-    ...
-    AssertionError: eq-demo fails: entry (1, 0) of lhs - rhs is -1, not 0
-    """
-    lhs_m, rhs_m = _as_matrix(lhs), _as_matrix(rhs)
-    if lhs_m.shape != rhs_m.shape:
-        raise AssertionError(f"{label} fails: lhs has shape {lhs_m.shape}, rhs has shape {rhs_m.shape}")
-    diff = lhs_m - rhs_m
-    if unit is not None:
-        diff = reduce_unit(diff, unit)
-    for i, j in ((i, j) for i in range(diff.rows) for j in range(diff.cols)):
-        simplified = sp.simplify(diff[i, j])
-        if simplified != 0:
-            raise AssertionError(f"{label} fails: entry ({i}, {j}) of lhs - rhs is {simplified}, not 0")
-    print(f"{label}: holds symbolically")
-
-
-def _as_matrix(value):
-    return value if isinstance(value, sp.MatrixBase) else sp.Matrix([value])

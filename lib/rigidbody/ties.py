@@ -1,0 +1,530 @@
+"""Tying a displayed equation to its check: the TeX as the reader sees it, shown equal to what was derived.
+
+A chapter derives something in a code cell and calls :func:`tie` with the equation's label:
+
+    tie("eq-skew-square", square_by_cross_products, bind={r"\\hat\\omega": w}, unit=w)
+
+The TeX of ``eq-skew-square`` is read from the chapter (the book's source), parsed
+(:mod:`rigidbody.tex`) and evaluated with the notation table (:mod:`rigidbody.notation`), and
+*every side* of every relation in the display is shown equal, symbolically, to the derived value
+given for that relation (one value per relation, in the order displayed). A typo in the TeX (a
+sign, a coefficient, an index, ``\\sin`` for ``\\cos``, a dropped transpose) makes the tie fail
+with the label, the displayed TeX, both expressions and the entry that differs.
+
+What a tie needs to know travels with it: ``bind`` (TeX symbols to sympy objects), the
+assumptions (``unit``: vectors of length 1; ``trig``: angles, reduced modulo sin^2 + cos^2 = 1),
+``time`` (the variable of ``\\dot``), ``series`` (how far to expand series), ``decimals`` (a
+display of rounded numbers). The tie is recorded in the notebook's output (MIME type
+:data:`MIME`), so that the book build and the tests can tie the displayed TeX again without
+running the chapter (``_ext/tied_equations.py``, ``tests/test_ties.py``, the mutation test).
+
+An equation that cannot be tied (a set, a limit, an inequality) is declared with
+``untied="reason"`` in its check call (see :mod:`rigidbody.checks`).
+"""
+
+import json
+import os
+import random
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+import sympy as sp
+
+from . import sym
+from .notation import Fn, NotationError, Order, Reading, read_side, truncate
+from .tex import TexError, parse_equation
+
+#: The MIME type of a tie record in a notebook's outputs (the book hides it; see _ext/).
+MIME = "application/vnd.rotations-book.tie+json"
+
+#: Digits of the numeric probes that reject a wrong side quickly.
+PROBE_DIGITS = 30
+
+
+class TieError(AssertionError):
+    """A displayed equation is not what its check derived (or cannot be read); the message says where."""
+
+
+# --- the book's source: where a label's TeX is ----------------------------------------------
+
+def book_root(start=None):
+    """The folder of the book's sources (it holds _toc.yml), from ``start`` (default: the working
+    directory) upwards; None when the chapter runs outside the book (a downloaded notebook)."""
+    folder = Path(start or os.getcwd()).resolve()
+    for candidate in (folder, *folder.parents):
+        if (candidate / "_toc.yml").is_file() and (candidate / "chapters").is_dir():
+            return candidate
+    return None
+
+
+@dataclass(frozen=True)
+class DisplayEquation:
+    """A display equation of a chapter, as the book renders it."""
+
+    chapter: str
+    line: int
+    label: str
+    tex: str
+
+
+def display_equations(markdown, chapter, line_offset=0):
+    """The display equations in MyST markdown, with their labels (None when unlabelled).
+
+    Parsed with MyST's own markdown-it configuration: ``$$ ... $$ (label)``, ```{math}``` blocks
+    with ``:label:``, bare amsmath environments (which cannot carry a label), recursively inside
+    directives such as ``{prf:proposition}``.
+    """
+    from myst_parser.config.main import MdParserConfig
+    from myst_parser.mdit_to_docutils.base import DocutilsRenderer
+    from myst_parser.parsers.mdit import create_md_parser
+
+    parser = create_md_parser(MdParserConfig(enable_extensions={"dollarmath", "amsmath", "colon_fence"}), DocutilsRenderer)
+    found = []
+    for token in parser.parse(markdown):
+        line = line_offset + (token.map[0] + 1 if token.map else 0)
+        if token.type in ("math_block", "math_block_label"):
+            label = token.info if token.type == "math_block_label" else None
+            found.append(DisplayEquation(chapter, line, label or None, token.content.strip()))
+        elif token.type == "amsmath":
+            found.append(DisplayEquation(chapter, line, None, token.content.strip()))
+        elif token.type in ("fence", "colon_fence") and token.info.startswith("{"):
+            directive = token.info.split("}")[0][1:].strip()
+            options, body = _directive_body(token.content)
+            if directive == "math":
+                found.append(DisplayEquation(chapter, line, options.get("label"), body.strip()))
+            elif directive not in ("code-cell", "code-block", "code"):
+                found.extend(display_equations(body, chapter, line))
+    return found
+
+
+def _directive_body(content):
+    lines = content.splitlines()
+    options = {}
+    while lines and lines[0].strip().startswith(":") and lines[0].strip().count(":") >= 2:
+        name, _, value = lines.pop(0).strip()[1:].partition(":")
+        options[name] = value.strip()
+    return options, "\n".join(lines)
+
+
+def chapter_equations(path):
+    """The display equations of one MyST notebook (markdown cells only)."""
+    import jupytext
+
+    notebook = jupytext.read(path)
+    equations = []
+    for cell in notebook.cells:
+        if cell.cell_type == "markdown":
+            equations.extend(display_equations(cell.source, Path(path).name))
+    return equations
+
+
+@lru_cache(maxsize=64)
+def _equations_of(path, mtime):
+    return {eq.label: eq for eq in chapter_equations(path) if eq.label}
+
+
+def find_equation(label, root=None):
+    """The DisplayEquation labelled ``label`` in the book's chapters, or None outside the book."""
+    root = root or book_root()
+    if root is None:
+        return None
+    for path in sorted((root / "chapters").glob("*.md")):
+        found = _equations_of(path, path.stat().st_mtime).get(label)
+        if found:
+            return found
+    raise TieError(f"{label}: no display equation of the book carries this label")
+
+
+# --- the comparison ---------------------------------------------------------------------------
+
+def _as_matrix(value):
+    return value if isinstance(value, sp.MatrixBase) else sp.Matrix([[value]])
+
+
+@dataclass
+class Tie:
+    """What a displayed equation is held to: the derived values and how to read and compare.
+
+    ``derived``: one value per relation of the display (a list of values, one per index value, for a
+    relation that holds for each value of an index). The other fields are :func:`tie`'s keywords.
+    """
+
+    label: str
+    derived: list
+    bind: dict = field(default_factory=dict)
+    unit: list = field(default_factory=list)
+    trig: list = field(default_factory=list)
+    time: object = None
+    series: tuple = None
+    derived_series: bool = False
+    dim: int = 3
+    decimals: int = None
+    domain: dict = field(default_factory=dict)
+    numeric_sides: int = 0
+
+    # -- reading the TeX
+
+    def instances(self, equation):
+        """(relation index, Chain, index values, derived value) for every relation and index value."""
+        ranges = dict(equation.ranges)
+        ranges.update({k: tuple(v) for k, v in self.bind.items() if isinstance(v, range)})
+        if len(self.derived) != len(equation.relations):
+            raise TieError(f"{self.label}: the display has {len(equation.relations)} relation(s) but the check gave "
+                           f"{len(self.derived)} derived value(s) (one per relation, in the order displayed)")
+        letters = sorted(ranges)
+        combos = [{}]
+        for letter in letters:
+            combos = [{**c, letter: v} for c in combos for v in ranges[letter]]
+        for k, (chain, derived) in enumerate(zip(equation.relations, self.derived)):
+            bad = [r for r in chain.relations if r != "="]
+            if bad:
+                raise TieError(f"{self.label}: relation {k + 1} uses {bad[0]}, and only equalities can be tied")
+            if letters and isinstance(derived, (list, tuple)):
+                if len(derived) != len(combos):
+                    raise TieError(f"{self.label}: relation {k + 1} holds for {len(combos)} index values but the check "
+                                   f"gave {len(derived)} derived values")
+                for combo, value in zip(combos, derived):
+                    yield k, chain, combo, value
+            else:
+                for combo in combos:
+                    yield k, chain, combo, derived
+
+    def reading(self, index):
+        bind = {key: value for key, value in self.bind.items() if not isinstance(value, range)}
+        return Reading(bind=bind, time=self.time, series=self.series, dim=self.dim, index=dict(index))
+
+    def side_value(self, side, index):
+        """(value, order): a side read with the bindings, and how far it is known (None: exactly)."""
+        rd = self.reading(index)
+        value = read_side(side, rd)
+        order = rd.truncation.value
+        if self.derived_series:
+            order = self.series[1] if order is None else min(order, self.series[1])
+        return value, order
+
+    # -- comparing
+
+    def difference(self, value, derived, order):
+        """(entry, residue) of the first entry where value and derived differ, or None if they agree."""
+        a, b = _as_matrix(value), _as_matrix(derived)
+        if b.shape == (1, 1) and b[0, 0] == 0 and a.shape != (1, 1):
+            b = sp.zeros(*a.shape)
+        if a.shape == (1, 1) and a[0, 0] == 0 and b.shape != (1, 1):
+            a = sp.zeros(*b.shape)
+        if a.shape != b.shape:
+            return (None, f"the displayed side is {a.rows}x{a.cols}, the derived value {b.rows}x{b.cols}")
+        for i in range(a.rows):
+            for j in range(a.cols):
+                residue = self.residue(a[i, j] - b[i, j], order)
+                if residue != 0:
+                    return ((i, j), residue)
+        return None
+
+    def residue(self, expr, order):
+        """0 if ``expr`` vanishes under the tie's assumptions (up to ``order`` in the series), else what is left.
+
+        A numeric probe at a random point that meets the assumptions comes first: where it is not
+        0 the expressions differ, and the reduction is skipped. Otherwise the numerator is brought to
+        normal form (modulo sin^2 + cos^2 = 1 and |w|^2 = 1 where declared) and must be exactly 0.
+        """
+        if self.decimals is not None:
+            value = complex(sp.N(expr, PROBE_DIGITS))
+            return 0 if abs(value) <= 0.5 * 10.0 ** (-self.decimals) + 1e-12 else sp.Float(abs(value), 4)
+        if order is not None:
+            expr = truncate(expr, self.series[0], order)
+        if expr == 0:
+            return 0
+        probe = self.probe(expr)
+        if probe is not None and abs(probe) > 1e-15:
+            if sp.count_ops(expr) <= 300:
+                return self.reduced(expr)
+            return sp.Float(abs(probe), 6)
+        reduced = self.reduced(expr)
+        if reduced == 0:
+            return 0
+        if sp.count_ops(reduced) <= 2000 and sp.simplify(reduced) == 0:
+            return 0
+        if self.domain and self.vanishes_in_domain(expr):
+            self.numeric_sides += 1
+            return 0
+        return reduced
+
+    def reduced(self, expr):
+        """The numerator of ``expr`` in normal form: modulo sin^2 + cos^2 = 1 and |w|^2 = 1 where declared."""
+        expr = sp.expand(expr)
+        has_denominator = any(p.exp.is_negative and p.base.free_symbols for p in expr.atoms(sp.Pow))
+        numerator = sp.expand(sp.numer(sp.together(expr))) if has_denominator else expr
+        if self.trig:
+            try:
+                numerator = sym.reduce_trig(numerator, self.trig)
+            except ValueError:
+                pass
+        for w in self.unit:
+            try:
+                numerator = sym.reduce_unit(numerator, w)
+            except (sp.PolynomialError, sp.GeneratorsNeeded, ValueError):
+                pass
+        return sp.expand(numerator)
+
+    def vanishes_in_domain(self, expr, points=16):
+        """Whether ``expr`` is 0 to 25 digits at random points of the declared domain (for what sympy
+        cannot settle, such as atan2(sin t, cos t) = t on [0, pi]); used only when ``domain`` is given."""
+        for seed in range(points):
+            value = self.probe(expr, seed=seed + 1)
+            if value is None or abs(value) > 1e-25:
+                return False
+        return True
+
+    def reduced(self, expr):
+        """The numerator of ``expr`` in normal form: modulo sin^2 + cos^2 = 1 and |w|^2 = 1 where declared."""
+        numerator = sp.expand(sp.numer(sp.together(expr)))
+        if self.trig:
+            try:
+                numerator = sym.reduce_trig(numerator, self.trig)
+            except ValueError:
+                pass
+        for w in self.unit:
+            try:
+                numerator = sym.reduce_unit(numerator, w)
+            except (sp.PolynomialError, sp.GeneratorsNeeded, ValueError):
+                pass
+        return sp.expand(numerator)
+
+    def probe(self, expr, seed=0):
+        """The value of ``expr`` at a random point that meets the assumptions (None if it cannot be had)."""
+        point = self.sample_point(expr, random.Random(seed))
+        try:
+            value = expr.xreplace(point).doit()
+            return complex(sp.N(value, PROBE_DIGITS))
+        except (TypeError, ValueError, ZeroDivisionError, AttributeError):
+            return None
+
+    def sample_point(self, expr, rng):
+        """Random values for the free symbols and undefined functions of ``expr``; unit vectors get unit length."""
+        point = {}
+        for w in self.unit:
+            direction = [rng.uniform(-1, 1) for _ in range(len(w))]
+            norm = sum(x * x for x in direction) ** 0.5
+            for s, x in zip(w, direction):
+                point[s] = sp.Float(x / norm, PROBE_DIGITS)
+        variable = self.time if self.time is not None else sp.Symbol("t")
+        for f in expr.atoms(sp.core.function.AppliedUndef):
+            arg = f.args[0] if len(f.args) == 1 else variable
+            point[f] = sum(sp.Float(rng.uniform(-1, 1), PROBE_DIGITS) * arg**k for k in range(4))
+        for s, (low, high) in self.domain.items():
+            point[s] = sp.Float(rng.uniform(float(low), float(high)), PROBE_DIGITS)
+        for s in expr.free_symbols:
+            point.setdefault(s, sp.Float(rng.uniform(0.3, 1.3), PROBE_DIGITS))
+        return point
+
+    # -- the whole display
+
+    def check(self, tex):
+        """Raise TieError unless every side of every relation of ``tex`` equals its derived value."""
+        try:
+            equation = parse_equation(tex)
+        except TexError as exc:
+            raise TieError(f"{self.label}: the displayed TeX cannot be read: {exc}\n  displayed: {tex}") from None
+        sides, self.numeric_sides = 0, 0
+        for k, chain, index, derived in self.instances(equation):
+            for s, side in enumerate(chain.sides):
+                where = f"relation {k + 1}, side {s + 1}" + (f", {_index_text(index)}" if index else "")
+                try:
+                    value, order = self.side_value(side, index)
+                except (NotationError, TexError) as exc:
+                    raise TieError(f"{self.label} ({where}): {exc}\n  displayed: {tex[side.start:side.end]}") from None
+                mismatch = self.difference(value, derived, order)
+                if mismatch is not None:
+                    raise TieError(self.message(tex, side, where, value, derived, mismatch, order))
+                sides += 1
+        return sides
+
+    def message(self, tex, side, where, value, derived, mismatch, order):
+        entry, residue = mismatch
+        up_to = f" (compared up to {self.series[0]}^{order})" if order is not None else ""
+        assumptions = []
+        if self.unit:
+            assumptions.append("unit vectors " + ", ".join(str(tuple(w)) for w in self.unit))
+        if self.trig:
+            assumptions.append("sin^2 + cos^2 = 1 for " + ", ".join(map(str, self.trig)))
+        lines = [f"{self.label}: the displayed equation is not what the check derived ({where}){up_to}.",
+                 f"  displayed: {tex[side.start:side.end].strip()}",
+                 f"  read as:   {_short(value)}",
+                 f"  derived:   {_short(derived)}"]
+        if entry is None:
+            lines.append(f"  {residue}")
+        else:
+            what = "" if not assumptions else f" (reduced with {'; '.join(assumptions)})"
+            lines.append(f"  entry {entry} of displayed - derived is {_short(residue)}, not 0{what}")
+        return "\n".join(lines)
+
+
+def _index_text(index):
+    return ", ".join(f"{k} = {v}" for k, v in sorted(index.items()))
+
+
+def _short(value, limit=400):
+    text = str(value).replace("\n", " ")
+    return text if len(text) <= limit else text[:limit] + " ..."
+
+
+# --- records: a tie as data, in the notebook's outputs -----------------------------------------
+
+def encode(value):
+    """A binding or derived value as JSON (sympy objects by srepr)."""
+    if isinstance(value, Fn):
+        return {"fn": sp.srepr(value.expr), "var": sp.srepr(value.var)}
+    if isinstance(value, range):
+        return {"range": [value.start, value.stop, value.step]}
+    if isinstance(value, (list, tuple)):
+        return {"list": [encode(v) for v in value]}
+    return {"sympy": sp.srepr(sp.sympify(value))}
+
+
+def decode(data):
+    """The value :func:`encode` wrote (the book's own records: trusted input)."""
+    if "fn" in data:
+        return Fn(_eval_srepr(data["fn"]), _eval_srepr(data["var"]))
+    if "range" in data:
+        return range(*data["range"])
+    if "list" in data:
+        return [decode(v) for v in data["list"]]
+    return _eval_srepr(data["sympy"])
+
+
+def _eval_srepr(text):
+    namespace = {name: getattr(sp, name) for name in dir(sp) if not name.startswith("_")}
+    namespace.update(Dummy=sp.Dummy, Function=sp.Function, MutableDenseMatrix=sp.MutableDenseMatrix,
+                     ImmutableDenseMatrix=sp.ImmutableDenseMatrix)
+    return eval(text, {"__builtins__": {}}, namespace)  # noqa: S307 - srepr written by the book's own checks
+
+
+def record(tie_, tex):
+    """The JSON record of a tie that held for ``tex`` (None: the TeX was not available)."""
+    return {
+        "label": tie_.label, "status": "tied", "tex": tex,
+        "derived": [encode(d) for d in tie_.derived],
+        "bind": {k: encode(v) for k, v in tie_.bind.items()},
+        "unit": [encode(w) for w in tie_.unit], "trig": [encode(a) for a in tie_.trig],
+        "time": encode(tie_.time) if tie_.time is not None else None,
+        "series": [encode(tie_.series[0]), tie_.series[1]] if tie_.series else None,
+        "derived_series": tie_.derived_series, "dim": tie_.dim, "decimals": tie_.decimals,
+        "domain": [[encode(k), encode(lo), encode(hi)] for k, (lo, hi) in tie_.domain.items()],
+        "numeric_sides": tie_.numeric_sides,
+    }
+
+
+def untied_record(label, reason):
+    return {"label": label, "status": "untied", "reason": reason}
+
+
+def from_record(data):
+    """The Tie a record describes (for ``status == "tied"``)."""
+    return Tie(
+        label=data["label"], derived=[decode(d) for d in data["derived"]],
+        bind={k: decode(v) for k, v in data["bind"].items()},
+        unit=[decode(w) for w in data["unit"]], trig=[decode(a) for a in data["trig"]],
+        time=decode(data["time"]) if data["time"] is not None else None,
+        series=(decode(data["series"][0]), data["series"][1]) if data["series"] else None,
+        derived_series=data["derived_series"], dim=data["dim"], decimals=data["decimals"],
+        domain={decode(k): (decode(lo), decode(hi)) for k, lo, hi in data.get("domain", [])},
+    )
+
+
+def records_in(notebook):
+    """The tie records in an executed notebook's outputs, in order."""
+    found = []
+    for cell in notebook.cells:
+        for output in cell.get("outputs", []):
+            data = output.get("data", {}) if output.get("output_type") in ("display_data", "execute_result") else {}
+            if MIME in data:
+                found.append(data[MIME] if isinstance(data[MIME], dict) else json.loads(data[MIME]))
+    return found
+
+
+class HideTieRecords:
+    """A myst-nb output renderer (entry point ``myst_nb.mime_renderers``): a tie record is data for
+    the build and the tests, not for the reader, who sees the record's one-line summary instead."""
+
+    mime_priority_overrides = ()
+
+    @staticmethod
+    def handle_mime(renderer, data, inline):
+        return [] if data.mime_type == MIME else None
+
+
+def publish(data, summary):
+    """Show ``summary`` and put the record in the cell's output (plain print outside a kernel)."""
+    try:
+        from IPython import get_ipython
+        from IPython.display import publish_display_data
+    except ImportError:
+        get_ipython = None
+    if get_ipython is not None and get_ipython() is not None:
+        publish_display_data({"text/plain": summary, MIME: data})
+    else:
+        print(summary)
+
+
+# --- the call chapters make -------------------------------------------------------------------
+
+def _as_list(value):
+    if value is None:
+        return []
+    if isinstance(value, sp.MatrixBase):
+        return [value]
+    return list(value)
+
+
+def tie(label, *derived, bind=None, unit=None, trig=None, time=None, series=None, derived_series=False,
+        dim=3, decimals=None, domain=None, tex=None):
+    """Hold the display equation ``label``, as the book shows it, to the values the check derived.
+
+    ``derived``: one value per relation of the display, in the order displayed; every side of
+    relation k must equal the k-th value. Keywords: ``bind`` (TeX name -> sympy value, :class:`Fn`,
+    list or range), ``unit`` (vector(s) of symbols of length 1), ``trig`` (angles to reduce modulo
+    sin^2 + cos^2 = 1), ``time`` (the variable of ``\\dot``), ``series`` ((variable, N): expand series
+    to N-th powers; ``derived_series=True`` when the derived values themselves are series known to
+    that order), ``dim`` (size of I), ``decimals`` (a display of numbers rounded to that many places),
+    ``domain`` ({symbol: (low, high)}: where the display holds, for a side that sympy cannot settle
+    symbolically, such as an atan2; such a side is settled by 16 probes to 25 digits in the domain,
+    and the record counts it). ``tex`` replaces the book's TeX (for tests; chapters leave it out).
+
+    >>> x = sp.Symbol("x")
+    >>> tie("eq-demo", 2 * x, bind={"x": x}, tex=r"x + x = 2x")
+    eq-demo: the displayed equation is tied to its check (2 sides)
+    >>> tie("eq-demo", 2 * x, bind={"x": x}, tex=r"x - x = 2x")
+    Traceback (most recent call last):
+    ...
+    rigidbody.ties.TieError: eq-demo: the displayed equation is not what the check derived (relation 1, side 1).
+      displayed: x - x
+      read as:   0
+      derived:   2*x
+      entry (0, 0) of displayed - derived is -2*x, not 0
+    """
+    if derived_series and not series:
+        raise TieError(f"{label}: derived_series=True needs series=(variable, order)")
+    the_tie = Tie(label, list(derived), dict(bind or {}), _as_list(unit), list(trig or []), time, series,
+                  derived_series, dim, decimals, dict(domain or {}))
+    if tex is None:
+        found = find_equation(label)
+        if found is None:
+            publish(record(the_tie, None), f"{label}: checked (the book's TeX is not available here, so the displayed "
+                                           "equation was not read again)")
+            return
+        tex = found.tex
+    sides = the_tie.check(tex)
+    numeric = f", {the_tie.numeric_sides} of them settled numerically in the domain" if the_tie.numeric_sides else ""
+    publish(record(the_tie, tex), f"{label}: the displayed equation is tied to its check ({sides} sides{numeric})")
+
+
+def untied(label, reason):
+    """Declare ``label`` untied (it cannot be read into sympy: a set, a limit, an inequality), saying why."""
+    if not isinstance(reason, str) or not reason.strip():
+        raise TieError(f"{label}: an untied equation needs a one-line reason")
+    publish(untied_record(label, reason.strip()), f"{label}: not tied to its TeX ({reason.strip()})")
+
+
+__all__ = ["MIME", "Tie", "TieError", "tie", "untied", "find_equation", "book_root", "display_equations",
+           "chapter_equations", "records_in", "from_record", "encode", "decode"]
