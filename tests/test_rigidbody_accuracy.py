@@ -1,5 +1,6 @@
 """Accuracy of exp3 and log3 against a 50-digit mpmath reference, on exactly rounded rotations
-(R computed in mpmath, then rounded to float64), hard cases included."""
+(R computed in mpmath, then rounded to float64), hard cases included: both paths, the one-item
+path (each item alone) and the batch path (all items in one call), to the same bound."""
 
 import mpmath as mp
 import numpy as np
@@ -36,11 +37,21 @@ def test_reference_log_inverts_reference_exp(w):
             assert representative_error(mp_log3(mp_exp3(v)), v) < mp.mpf("1e-40")
 
 
+def one_by_one(function):
+    """``function`` applied to each item alone, so that every call takes the one-item path."""
+    return lambda items: np.array([function(item) for item in items])
+
+
+PATHS = {"batch": lambda function: function, "one-item": one_by_one}
+
+
+@pytest.mark.parametrize("path", PATHS)
 @pytest.mark.parametrize("name", CASES)
-def test_exp3_is_accurate_to_the_bound(name):
-    assert exp_errors(exp3, CASES[name]).max() < BOUND
+def test_exp3_is_accurate_to_the_bound(name, path):
+    assert exp_errors(PATHS[path](exp3), CASES[name]).max() < BOUND
 
 
+@pytest.mark.parametrize("path", PATHS)
 @pytest.mark.parametrize("name", ["hard", "random"])
-def test_log3_is_accurate_to_the_bound(name):
-    assert log_errors(log3, CASES[name]).max() < BOUND
+def test_log3_is_accurate_to_the_bound(name, path):
+    assert log_errors(PATHS[path](log3), CASES[name]).max() < BOUND

@@ -9,14 +9,16 @@ from rigidbody import (
     axis_angle, body_angular_velocity, exp3, expm_series, is_rotation, log3, rot, skew,
     spatial_angular_velocity, vee,
 )
-from rigidbody.exponential import unit_axis
-from rigidbody.rotation import orthogonality_error, require_rotation
 
 E = np.eye(3)
 REFLECTION = np.diag([1.0, 1.0, -1.0])
 
 
-@pytest.mark.parametrize("function", [skew, exp3, axis_angle, unit_axis])
+def rot_about(axis):
+    return rot(axis, 1.0)
+
+
+@pytest.mark.parametrize("function", [skew, exp3, axis_angle, rot_about])
 @pytest.mark.parametrize(
     "bad, message",
     [
@@ -35,7 +37,15 @@ def test_bad_vectors(function, bad, message):
         function(bad)
 
 
-@pytest.mark.parametrize("function", [vee, is_rotation, log3, orthogonality_error, require_rotation])
+def spatial_of(R):
+    return spatial_angular_velocity(R, np.zeros((3, 3)))
+
+
+def body_of(Rdot):
+    return body_angular_velocity(np.eye(3), Rdot)
+
+
+@pytest.mark.parametrize("function", [vee, is_rotation, log3, spatial_of, body_of])
 @pytest.mark.parametrize(
     "bad, message",
     [
@@ -169,9 +179,11 @@ def test_angular_velocity_needs_a_tangent_vector(function, product):
         function(E, np.eye(3))
 
 
-def test_require_rotation_refuses_entries_whose_products_overflow():
+def test_rotation_tests_refuse_entries_whose_products_overflow():
     R = np.array([[1e200, -1e200, 0.0], [1e200, 1e200, 0.0], [0.0, 0.0, 1.0]])  # R^T R has inf - inf = NaN
-    with pytest.raises(ValueError, match="R is not a rotation matrix"):
-        require_rotation(R)
-    with pytest.raises(ValueError, match="R is not a rotation matrix"):
-        log3(R)
+    for item in (R, R[None]):  # the one-item and the batch path
+        with pytest.raises(ValueError, match="R is not a rotation matrix|R\\[0\\] is not a rotation matrix"):
+            log3(item)
+        with pytest.raises(ValueError, match="is not a rotation matrix"):
+            spatial_angular_velocity(item, np.zeros((3, 3)))
+        assert not np.any(is_rotation(item))

@@ -82,7 +82,9 @@ def test_log3_of_a_noisy_rotation_is_finite_and_close(w, E):
 
 @deterministic
 @given(st.lists(rotation_vectors, min_size=0, max_size=6), st.sampled_from([(-1,), (2, -1), (-1, 1)]))
-def test_batches_agree_with_single_items(ws, shape):
+def test_batches_of_any_shape_agree_with_their_items_alone(ws, shape):
+    """Bit for bit with each item as a batch of one (the batch path); tests/test_rigidbody_paths.py
+    holds the one-item path to the batch path."""
     w = np.array(ws, dtype=float).reshape(len(ws), 3)
     if shape != (-1,) and len(ws) % 2:
         w = w[:-1]
@@ -90,6 +92,6 @@ def test_batches_agree_with_single_items(ws, shape):
     R = exp3(w)
     flat_w, flat_R = w.reshape(-1, 3), R.reshape(-1, 3, 3)
     assert R.shape == w.shape + (3,)
-    assert all(np.array_equal(flat_R[i], exp3(flat_w[i])) for i in range(len(flat_w)))
-    assert np.array_equal(log3(R).reshape(-1, 3), np.array([log3(r) for r in flat_R]).reshape(-1, 3))
+    assert all(np.array_equal(flat_R[i], exp3(flat_w[i : i + 1])[0]) for i in range(len(flat_w)))
+    assert np.array_equal(log3(R).reshape(-1, 3), np.array([log3(r[None])[0] for r in flat_R]).reshape(-1, 3))
     assert np.array_equal(is_rotation(R), np.ones(w.shape[:-1], dtype=bool))

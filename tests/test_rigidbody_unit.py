@@ -9,8 +9,8 @@ from rigidbody import (
     axis_angle, body_angular_velocity, exp3, expm_series, is_rotation, log3, rot, skew,
     spatial_angular_velocity, vee,
 )
-from rigidbody.exponential import rodrigues_coefficients, unit_axis
-from rigidbody.rotation import orthogonality_error
+from rigidbody._batch import _half_angle_terms
+from rigidbody.exponential import _unit_axes
 from rigidbody_reference import hard_rotation_vectors, random_rotation_vectors, rotation_vector_distance
 
 E = np.eye(3)
@@ -67,9 +67,11 @@ def test_is_rotation_on_batches(batch):
         assert not bad[(0,) * len(batch)] and bad.sum() == bad.size - 1
 
 
-def test_orthogonality_error_measures_the_distance_from_orthogonal():
-    assert orthogonality_error(rot_z(1.0)) < 1e-15
-    assert orthogonality_error(np.diag([1.0, 1.0, 1.5])) == pytest.approx(1.25)
+def test_is_rotation_measures_the_distance_from_orthogonal():
+    """For diag(1, 1, 1.5), max |R^T R - I| = 1.25 and det R - 1 = 0.5: a rotation within 1.3, not within 1.2."""
+    R = np.diag([1.0, 1.0, 1.5])
+    assert is_rotation(R, tol=1.3) is True and is_rotation(R, tol=1.2) is False
+    assert is_rotation(R[None], tol=1.3)[0] and not is_rotation(R[None], tol=1.2)[0]
 
 
 # --- exp3, rot, axis_angle ----------------------------------------------------------------
@@ -115,12 +117,13 @@ def test_exp3_of_a_tiny_vector_below_underflow_is_first_order():
     assert R[1, 0] == 1e-170 and R[0, 1] == -1e-170 and R[0, 0] == 1.0
 
 
-def test_rodrigues_coefficients_have_the_right_limits_and_values():
-    theta = np.array([0.0, 1e-10, 0.5, np.pi])
-    A, B = rodrigues_coefficients(theta**2)
-    assert np.array_equal(A[:2], [1.0, 1.0]) and np.array_equal(B[:2], [0.5, 0.5])
-    assert np.allclose(A[2:], np.sin(theta[2:]) / theta[2:], rtol=1e-15)
-    assert np.allclose(B[2:], (1 - np.cos(theta[2:])) / theta[2:] ** 2, rtol=1e-15)
+def test_the_batch_half_angle_terms_have_the_right_limits_and_values():
+    theta = np.array([0.0, 1e-10, 0.5, np.pi, 3 * np.pi])
+    sin_half_over_theta, cos_half = _half_angle_terms(theta)
+    assert np.array_equal(sin_half_over_theta[:2], [0.5, 0.5]) and np.array_equal(cos_half[:2], [1.0, 1.0])
+    assert np.allclose(sin_half_over_theta[2:], np.sin(theta[2:] / 2) / theta[2:], rtol=1e-15, atol=0)
+    assert np.allclose(cos_half[2:], np.cos(theta[2:] / 2), rtol=0, atol=2e-16)
+    assert np.array_equal(theta, [0.0, 1e-10, 0.5, np.pi, 3 * np.pi])  # left unchanged
 
 
 @pytest.mark.parametrize("batch", [(), (0,), (7,), (2, 3), (3, 0, 2)])
@@ -132,11 +135,14 @@ def test_exp3_and_log3_keep_batch_shapes(batch):
     assert np.allclose(log3(R), w, atol=1e-13, rtol=0)
 
 
-def test_exp3_of_a_batch_equals_exp3_of_each_item():
-    w = np.concatenate([hard_rotation_vectors(), random_rotation_vectors(20_000, seed=5)])  # several blocks
+def test_exp3_and_log3_of_a_batch_do_not_depend_on_the_block_an_item_is_in():
+    """Bit for bit: each item of a batch of several blocks is what the batch path gives it alone."""
+    w = np.concatenate([hard_rotation_vectors(), random_rotation_vectors(20_000, seed=5)])
     R = exp3(w)
+    w_back = log3(R)
     for i in (0, 17, 8191, 8192, 16385, len(w) - 1):
-        assert np.array_equal(R[i], exp3(w[i]))
+        assert np.array_equal(R[i], exp3(w[i : i + 1])[0])
+        assert np.array_equal(w_back[i], log3(R[i : i + 1])[0])
 
 
 def test_exp3_accepts_non_contiguous_input():
@@ -152,8 +158,8 @@ def test_rot_normalizes_and_broadcasts():
 
 
 def test_unit_axis_handles_extreme_magnitudes():
-    assert np.array_equal(unit_axis([0.0, 3e-320, 0.0]), [0.0, 1.0, 0.0])
-    assert np.allclose(unit_axis([1e308, 1e308, 0.0]), [2**-0.5, 2**-0.5, 0.0], rtol=1e-15)
+    assert np.array_equal(_unit_axes([0.0, 3e-320, 0.0]), [0.0, 1.0, 0.0])
+    assert np.allclose(_unit_axes([1e308, 1e308, 0.0]), [2**-0.5, 2**-0.5, 0.0], rtol=1e-15)
 
 
 def test_axis_angle_splits_and_reproduces_exp3():
@@ -170,13 +176,13 @@ def test_axis_angle_splits_and_reproduces_exp3():
 @pytest.mark.parametrize("theta", SMALL_ANGLES + (0.5, np.pi / 2, 2.0) + NEAR_PI)
 @pytest.mark.parametrize("axis", [[1, 0, 0], [0, -1, 0], [0, 0, 1], [0.36, -0.48, 0.8], [1, 1e-8, 0]])
 def test_log3_recovers_the_rotation_vector(theta, axis):
-    w = theta * unit_axis(axis)
+    w = theta * _unit_axes(axis)
     assert np.abs(log3(exp3(w)) - w).max() < 2e-15
 
 
 @pytest.mark.parametrize("axis", [[1, 0, 0], [0, 1, 0], [0, 0, -1], [0.36, -0.48, -0.8]])
 def test_log3_at_pi_returns_either_sign(axis):
-    w = np.pi * unit_axis(axis)
+    w = np.pi * _unit_axes(axis)
     out = log3(exp3(w))
     assert np.linalg.norm(out) == pytest.approx(np.pi, abs=1e-15)
     assert min(np.abs(out - w).max(), np.abs(out + w).max()) < 1e-15

@@ -12,29 +12,30 @@ import numpy as np
 BLOCK = 8192
 
 
-def map_blocks(kernel, items, n_out, block=BLOCK):
-    """Apply ``kernel(rows_in, rows_out)`` to ``items`` (n, k) block by block; return (n, n_out).
+def map_blocks(kernel, items, widths, block=BLOCK):
+    """Apply ``kernel(rows_in, rows_out)`` to ``items`` (n, k) block by block; return one (n, width) array per width.
 
     ``rows_in`` is a (k, m) array holding the block's items as contiguous rows (a scratch copy
-    the kernel may overwrite); the kernel writes its (n_out, m) result into ``rows_out``.
-    Whatever the kernel returns is collected, one value per block, in the second result.
+    the kernel may overwrite); the kernel writes its results into the (sum(widths), m) array
+    ``rows_out``, row by row: the first ``widths[0]`` rows are the first result, and so on.
 
-    >>> def double(rows_in, rows_out):
-    ...     np.multiply(rows_in, 2.0, out=rows_out)
-    ...     return rows_in.shape[1]
-    >>> out, sizes = map_blocks(double, np.arange(10.0).reshape(5, 2), 2, block=2)
-    >>> out[:, 1], sizes
-    (array([ 2.,  6., 10., 14., 18.]), [2, 2, 1])
+    >>> def halve_and_double(rows_in, rows_out):
+    ...     np.multiply(rows_in[0], 0.5, out=rows_out[0])
+    ...     np.multiply(rows_in, 2.0, out=rows_out[1:])
+    >>> half, double = map_blocks(halve_and_double, np.arange(10.0).reshape(5, 2), (1, 2), block=2)
+    >>> half[:, 0], double[:, 1]
+    (array([0., 1., 2., 3., 4.]), array([ 2.,  6., 10., 14., 18.]))
     """
     n, k = items.shape
-    result = np.empty((n, n_out))
+    bounds = np.cumsum((0,) + tuple(widths))
+    results = [np.empty((n, width)) for width in widths]
     size = max(1, min(block, n))
-    rows_in, rows_out = np.empty((k, size)), np.empty((n_out, size))
-    reports = []
+    rows_in, rows_out = np.empty((k, size)), np.empty((bounds[-1], size))
     for start in range(0, n, size):
         stop = min(n, start + size)
         block_in, block_out = rows_in[:, : stop - start], rows_out[:, : stop - start]
         np.copyto(block_in, items[start:stop].T)
-        reports.append(kernel(block_in, block_out))
-        np.copyto(result[start:stop], block_out.T)
-    return result, reports
+        kernel(block_in, block_out)
+        for result, first, last in zip(results, bounds[:-1], bounds[1:]):
+            np.copyto(result[start:stop], block_out[first:last].T)
+    return results

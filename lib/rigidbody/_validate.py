@@ -1,5 +1,13 @@
-"""Input checks shared by the numeric functions: clear errors instead of NaN or deep tracebacks."""
+"""Input checks shared by the one-item and the batch path: clear errors instead of NaN or deep tracebacks.
 
+Every public function first turns its input into a float array of the right trailing shape
+(:func:`as_vectors`, :func:`as_matrices`). One item then goes to the one-item path as Python
+floats (:func:`components`, :func:`entries`); a batch is checked for NaN and infinity here
+(:func:`require_finite`). The messages are built here too, so that both paths raise the same
+ValueError for the same bad input.
+"""
+
+import math
 import reprlib
 
 import numpy as np
@@ -16,13 +24,11 @@ def _as_float_array(x, name, expected):
         raise ValueError(f"{name} must be {expected} of real numbers; got {_short(x)}") from exc
 
 
-def _require_finite(arr, name):
-    if not np.isfinite(arr).all():
-        raise ValueError(f"{name} must be finite; got a NaN or infinite entry")
-
-
 def as_vectors(x, name="w"):
-    """Return ``x`` as a float array of shape (..., 3), or raise ValueError saying what is wrong.
+    """``x`` as a float array of shape (..., 3), or a ValueError saying what is wrong with its shape.
+
+    Finiteness is checked afterwards: :func:`components` for one vector, :func:`require_finite`
+    for a batch.
 
     >>> as_vectors([1, 2, 3]).shape
     (3,)
@@ -34,12 +40,11 @@ def as_vectors(x, name="w"):
     arr = _as_float_array(x, name, "an array of shape (..., 3)")
     if arr.ndim == 0 or arr.shape[-1] != 3:
         raise ValueError(f"{name} must have shape (..., 3); got shape {arr.shape}")
-    _require_finite(arr, name)
     return arr
 
 
 def as_matrices(M, name="R", n=3):
-    """Return ``M`` as a float array of shape (..., n, n), or raise ValueError saying what is wrong.
+    """``M`` as a float array of shape (..., n, n), or a ValueError saying what is wrong with its shape.
 
     >>> as_matrices(np.eye(3)).shape
     (3, 3)
@@ -47,12 +52,11 @@ def as_matrices(M, name="R", n=3):
     arr = _as_float_array(M, name, f"an array of shape (..., {n}, {n})")
     if arr.ndim < 2 or arr.shape[-2:] != (n, n):
         raise ValueError(f"{name} must have shape (..., {n}, {n}); got shape {arr.shape}")
-    _require_finite(arr, name)
     return arr
 
 
 def as_square_matrices(A, name="A"):
-    """Return ``A`` as a float array of shape (..., n, n) for any n >= 1.
+    """``A`` as a finite float array of shape (..., n, n) for any n >= 1.
 
     >>> as_square_matrices([[0.0, 1.0], [-1.0, 0.0]]).shape
     (2, 2)
@@ -60,8 +64,65 @@ def as_square_matrices(A, name="A"):
     arr = _as_float_array(A, name, "a square matrix")
     if arr.ndim < 2 or arr.shape[-1] != arr.shape[-2] or arr.shape[-1] == 0:
         raise ValueError(f"{name} must be square, of shape (..., n, n) with n >= 1; got shape {arr.shape}")
-    _require_finite(arr, name)
+    require_finite(arr, name)
     return arr
+
+
+def not_finite(name):
+    """The ValueError for an input with a NaN or infinite entry (both paths raise this one)."""
+    return ValueError(f"{name} must be finite; got a NaN or infinite entry")
+
+
+def require_finite(arr, name):
+    """Raise :func:`not_finite` unless every entry of ``arr`` is finite.
+
+    >>> require_finite(np.array([[1.0, np.inf]]), "w")
+    Traceback (most recent call last):
+    ...
+    ValueError: w must be finite; got a NaN or infinite entry
+    """
+    if not np.isfinite(arr).all():
+        raise not_finite(name)
+
+
+def components(w, name="w"):
+    """The three components of one vector (a float array of shape (3,)) as finite Python floats.
+
+    >>> components(np.array([1.0, 2.0, 3.0]))
+    (1.0, 2.0, 3.0)
+    """
+    x, y, z = w.tolist()
+    if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
+        raise not_finite(name)
+    return x, y, z
+
+
+def entries(R):
+    """The nine entries r11, r12, ..., r33 of one 3x3 float array, row by row, as Python floats.
+
+    Their finiteness is not checked here: every test the one-item path applies to a matrix
+    (orthogonality, skew symmetry) fails on a NaN or infinite entry, and then
+    :func:`require_finite_entries` says which it was.
+
+    >>> entries(np.arange(9.0).reshape(3, 3))
+    [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]
+    """
+    return R.ravel().tolist()
+
+
+def require_finite_entries(r, name):
+    """Raise :func:`not_finite` unless every float in ``r`` is finite."""
+    if not all(map(math.isfinite, r)):
+        raise not_finite(name)
+
+
+def matrix(r):
+    """One 3x3 float array from its nine entries, row by row (the result of a one-item call).
+
+    >>> matrix(range(9))[2]
+    array([6., 7., 8.])
+    """
+    return np.array(r, dtype=float).reshape(3, 3)
 
 
 def vector_norms(v):
@@ -79,7 +140,38 @@ def worst_item(name, badness):
     >>> worst_item("R", np.array(0.5)), worst_item("R", np.array([[0.0, 2.0], [1.0, 0.0]]))
     ('R', 'R[0, 1]')
     """
-    if badness.ndim == 0:
+    if np.ndim(badness) == 0:
         return name
     index = np.unravel_index(np.argmax(badness), badness.shape)
     return f"{name}[{', '.join(str(int(i)) for i in index)}]"
+
+
+def norm_overflows(name):
+    """The ValueError for a vector whose norm is past float64 range (both paths raise this one)."""
+    return ValueError(f"{name} is too large: its norm |{name}| overflows float64; expected |{name}| < 1e308")
+
+
+def not_a_rotation(where, orthogonality_error, det, tol):
+    """The ValueError for a matrix that is not in SO(3) (both paths raise this one).
+
+    ``orthogonality_error`` is max |R^T R - I| and ``det`` is det R, of the worst matrix ``where``.
+
+    >>> not_a_rotation("R", 3.0, 8.0, 1e-6)
+    ValueError('R is not a rotation matrix: max |R^T R - I| is 3; expected at most 1e-06')
+    >>> not_a_rotation("R[1]", 0.0, -1.0, 1e-6)
+    ValueError('R[1] is not a rotation matrix: det R is -1 (a reflection); expected det R = +1')
+    """
+    if not orthogonality_error <= tol:  # a NaN fails too
+        return ValueError(
+            f"{where} is not a rotation matrix: max |R^T R - I| is {orthogonality_error:.3g}; expected at most {tol:g}"
+        )
+    return ValueError(f"{where} is not a rotation matrix: det R is {det:.3g} (a reflection); expected det R = +1")
+
+
+def not_skew(where, defect, tol):
+    """The ValueError for a matrix W that is not skew-symmetric: ``defect`` is max |W + W^T|/2.
+
+    >>> not_skew("W", 1.0, 1e-9)
+    ValueError('W is not skew-symmetric: |W + W^T|/2 reaches 1; expected at most 1e-09')
+    """
+    return ValueError(f"{where} is not skew-symmetric: |W + W^T|/2 reaches {defect:.3g}; expected at most {tol:g}")

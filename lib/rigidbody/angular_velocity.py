@@ -1,61 +1,119 @@
 """Angular velocity from a rotation and its time derivative (book eqs. eq-omega-s, eq-omega-b).
 
-[omega_s] = Rdot R^{-1} (in the fixed frame {s}); [omega_b] = R^{-1} Rdot (in the body frame {b}).
-For R in SO(3), R^{-1} = R^T.
+[ω_s] = Ṙ R^{-1} (in the fixed frame {s}); [ω_b] = R^{-1} Ṙ (in the body frame {b}). For R in
+SO(3), R^{-1} = R^T.
 """
 
 import numpy as np
 
-from ._validate import as_matrices
-from .rotation import ROTATION_TOLERANCE, require_rotation
-from .skew import vee
+from . import _batch, _one
+from ._validate import as_matrices, entries, not_skew, require_finite, require_finite_entries, worst_item
+from .rotation import ROTATION_TOLERANCE, _require_rotation
 
-#: How far from skew-symmetric Rdot R^T may be, relative to |Rdot|, before it is refused.
+#: How far from skew-symmetric Ṙ R^T may be, relative to max(1, max |Ṙ|), before it is refused.
 TANGENT_TOLERANCE = 1e-6
 
 
 def spatial_angular_velocity(R, Rdot):
-    """omega_s with [omega_s] = Rdot R^{-1}: the angular velocity in the fixed frame (book eq. eq-omega-s).
+    r"""The angular velocity :math:`\omega_s` in the fixed frame, with :math:`[\omega_s] = \dot R R^{-1}` (:eq:`eq-omega-s`).
 
+    Parameters
+    ----------
+    R : array_like, shape (3, 3) or (..., 3, 3)
+        The rotation(s) :math:`R(t)`, within 1e-6 of :math:`SO(3)`.
+    Rdot : array_like, shape (3, 3) or (..., 3, 3)
+        Their time derivatives :math:`\dot R(t)`; the batch shapes of ``R`` and ``Rdot`` broadcast.
+
+    Returns
+    -------
+    ndarray, shape (3,) or (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If either input is not a finite real (..., 3, 3) array, the batch shapes do not
+        broadcast, ``R`` is not a rotation, or :math:`\dot R R^{\mathsf T}` is not skew-symmetric
+        within 1e-6 relative to :math:`\max(1, \max|\dot R|)` (then ``Rdot`` is not the
+        derivative of a rotation).
+
+    Notes
+    -----
+    One pair of matrices takes the one-item path (``_one.times_transpose`` and ``_one.vee``,
+    Python floats); batches the vectorised one.
+
+    Examples
+    --------
     >>> R = np.eye(3)
     >>> Rdot = np.array([[0.0, -2.0, 0.0], [2.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
     >>> spatial_angular_velocity(R, Rdot)
     array([0., 0., 2.])
     """
-    R, Rdot = _rotation_and_derivative(R, Rdot)
-    return _tangent_vee(Rdot @ np.swapaxes(R, -1, -2), Rdot, "Rdot R^T")
+    return _angular_velocity(R, Rdot, _one.times_transpose, _batch.times_transpose, "Rdot R^T", body=False)
 
 
 def body_angular_velocity(R, Rdot):
-    """omega_b with [omega_b] = R^{-1} Rdot: the angular velocity in the body frame (book eq. eq-omega-b).
+    r"""The angular velocity :math:`\omega_b` in the body frame, with :math:`[\omega_b] = R^{-1}\dot R` (:eq:`eq-omega-b`).
 
+    Parameters and errors as for :func:`spatial_angular_velocity`, with
+    :math:`R^{\mathsf T}\dot R` in place of :math:`\dot R R^{\mathsf T}`.
+
+    Parameters
+    ----------
+    R : array_like, shape (3, 3) or (..., 3, 3)
+    Rdot : array_like, shape (3, 3) or (..., 3, 3)
+
+    Returns
+    -------
+    ndarray, shape (3,) or (..., 3)
+
+    Raises
+    ------
+    ValueError
+        As :func:`spatial_angular_velocity`.
+
+    Notes
+    -----
+    One pair of matrices takes the one-item path (``_one.transpose_times`` and ``_one.vee``,
+    Python floats); batches the vectorised one.
+
+    Examples
+    --------
     >>> R = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
     >>> Rdot = R @ np.array([[0.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
     >>> body_angular_velocity(R, Rdot)
     array([1., 0., 0.])
     """
-    R, Rdot = _rotation_and_derivative(R, Rdot)
-    return _tangent_vee(np.swapaxes(R, -1, -2) @ Rdot, Rdot, "R^T Rdot")
+    return _angular_velocity(R, Rdot, _one.transpose_times, _batch.transpose_times, "R^T Rdot", body=True)
 
 
-def _rotation_and_derivative(R, Rdot):
-    R = as_matrices(R, "R")
-    Rdot = as_matrices(Rdot, "Rdot")
+def _angular_velocity(R, Rdot, one_product, batch_product, what, body):
+    """vee of the product of R and Rdot (Ṙ R^T, or R^T Ṙ with ``body``), both tested first."""
+    R, Rdot = as_matrices(R, "R"), as_matrices(Rdot, "Rdot")
+    if R.ndim == 2 and Rdot.ndim == 2:
+        r = _require_rotation(R, ROTATION_TOLERANCE)
+        rdot = entries(Rdot)
+        W = one_product(r, rdot) if body else one_product(rdot, r)
+        if not _one.is_skew(W, TANGENT_TOLERANCE):  # the tolerance is at least this
+            require_finite_entries(rdot, "Rdot")
+            tol = TANGENT_TOLERANCE * max(1.0, *map(abs, rdot))
+            if not _one.is_skew(W, tol):
+                raise _not_tangent(what, not_skew("W", _one.skew_defect(W), tol))
+        return np.array(_one.vee(W))
     try:
         np.broadcast_shapes(R.shape, Rdot.shape)
     except ValueError:
         raise ValueError(
             f"R and Rdot must have the same batch shape (or broadcast); got shapes {R.shape} and {Rdot.shape}"
         ) from None
-    require_rotation(R, ROTATION_TOLERANCE)
-    return R, Rdot
+    _require_rotation(R, ROTATION_TOLERANCE)
+    require_finite(Rdot, "Rdot")
+    W = batch_product(R, Rdot) if body else batch_product(Rdot, R)
+    tol = TANGENT_TOLERANCE * max(1.0, float(np.max(np.abs(Rdot), initial=0.0)))
+    defect = _batch.skew_defect(W)
+    if defect.size and not defect.max() <= tol:
+        raise _not_tangent(what, not_skew(worst_item("W", defect), defect.max(), tol))
+    return _batch.vee(W)
 
 
-def _tangent_vee(W, Rdot, what):
-    scale = max(1.0, float(np.max(np.abs(Rdot), initial=0.0)))
-    try:
-        return vee(W, tol=TANGENT_TOLERANCE * scale)
-    except ValueError as exc:
-        raise ValueError(
-            f"{what} is not skew-symmetric, so Rdot is not the derivative of a rotation R(t): {exc}"
-        ) from None
+def _not_tangent(what, reason):
+    return ValueError(f"{what} is not skew-symmetric, so Rdot is not the derivative of a rotation R(t): {reason}")

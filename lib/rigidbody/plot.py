@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from ._validate import as_matrices, as_vectors
-from .exponential import exp3, unit_axis
+from .exponential import _unit_axes, exp3
 
 AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
 
@@ -80,7 +80,7 @@ def rotation_path(axis, p0, theta_max=2 * np.pi, n_points=120):
            [ 0.,  1.,  0.],
            [-1.,  0.,  0.]])
     """
-    omega_hat = unit_axis(axis)
+    omega_hat = _unit_axes(axis)
     p0 = as_vectors(p0, "p0")
     thetas = np.linspace(0.0, theta_max, n_points)
     return exp3(omega_hat * thetas[:, None]) @ p0

@@ -2,31 +2,41 @@
 
 import numpy as np
 
-from ._validate import as_matrices, worst_item
+from . import _batch, _one
+from ._validate import as_matrices, entries, not_a_rotation, require_finite, require_finite_entries, worst_item
 
 #: Functions that need a rotation (log3, angular velocities) accept R when max |R^T R - I| <= this.
 ROTATION_TOLERANCE = 1e-6
 
 
-def orthogonality_error(R):
-    """max |R^T R - I| over the entries, for one matrix or a batch (book eq. eq-so3).
-
-    >>> float(orthogonality_error(np.eye(3)))
-    0.0
-    >>> orthogonality_error(np.stack([np.eye(3), 2 * np.eye(3)]))
-    array([0., 3.])
-    """
-    R = as_matrices(R, "R")
-    with np.errstate(over="ignore", invalid="ignore"):  # huge entries give inf or NaN: not a rotation
-        RtR = np.swapaxes(R, -1, -2) @ R
-    return np.max(np.abs(RtR - np.eye(3)), axis=(-2, -1))
-
-
 def is_rotation(R, tol=1e-9):
-    """True where R is in SO(3): R^T R = I within ``tol`` and det R = +1 (book eq. eq-so3).
+    r"""True where :math:`R` is in :math:`SO(3)`: :math:`R^{\mathsf T}R = I` and :math:`\det R = 1`, within ``tol`` (:eq:`eq-so3`).
 
-    Returns a bool for one matrix, an array of bools for a batch (..., 3, 3).
+    Parameters
+    ----------
+    R : array_like, shape (3, 3) or (..., 3, 3)
+        One matrix, or a batch of them.
+    tol : float, optional
+        Every entry of :math:`R^{\mathsf T}R - I`, and :math:`\det R - 1`, must be at most
+        ``tol`` in absolute value.
 
+    Returns
+    -------
+    bool or ndarray of bool, shape (...)
+        A bool for one matrix, an array of bools for a batch.
+
+    Raises
+    ------
+    ValueError
+        If ``R`` is not real, not of shape (..., 3, 3), or has a NaN or infinite entry.
+
+    Notes
+    -----
+    One matrix takes the one-item path (``_one.is_orthogonal`` and ``_one.det``, Python
+    floats); a batch the vectorised one (``_batch.rotation_test``).
+
+    Examples
+    --------
     >>> is_rotation(np.eye(3))
     True
     >>> is_rotation(np.diag([1.0, 1.0, -1.0]))
@@ -35,31 +45,42 @@ def is_rotation(R, tol=1e-9):
     array([ True, False])
     """
     R = as_matrices(R, "R")
-    with np.errstate(over="ignore", invalid="ignore"):
-        ok = (orthogonality_error(R) <= tol) & (np.abs(np.linalg.det(R) - 1.0) <= tol)
-    return bool(ok) if ok.ndim == 0 else ok
+    if R.ndim == 2:
+        r = entries(R)
+        if _one.is_orthogonal(r, tol) and abs(_one.det(r) - 1) <= tol:
+            return True
+        require_finite_entries(r, "R")
+        return False
+    require_finite(R, "R")
+    error, det = _batch.rotation_test(R)
+    return (error <= tol) & (np.abs(det - 1) <= tol)
 
 
-def require_rotation(R, tol=ROTATION_TOLERANCE, name="R"):
-    """Raise ValueError, saying which matrix and how far off, unless every R is in SO(3) within ``tol`` (book eq. eq-so3).
+def _require_rotation(R, tol, name="R"):
+    """Raise ValueError, naming the worst matrix and how far off it is, unless every matrix of
+    ``R`` (a float array (..., 3, 3)) is in SO(3) within ``tol``: max |R^T R - I| <= tol and det R > 0.
 
-    The test is max |R^T R - I| <= tol and det R > 0.
+    For one matrix, returns its entries (as ``_validate.entries``), which the caller goes on with.
 
-    >>> require_rotation(np.eye(3))
-    >>> require_rotation(np.stack([np.eye(3), np.diag([1.0, 1.0, -1.0])]))
+    >>> _require_rotation(np.stack([np.eye(3), np.diag([1.0, 1.0, -1.0])]), 1e-6)
     Traceback (most recent call last):
     ...
     ValueError: R[1] is not a rotation matrix: det R is -1 (a reflection); expected det R = +1
     """
-    R = as_matrices(R, name)
-    err = orthogonality_error(R)
-    if err.size and not err.max() <= tol:  # NaN (from overflow) fails too
-        where = worst_item(name, err)
-        raise ValueError(
-            f"{where} is not a rotation matrix: max |R^T R - I| is {err.max():.3g}; expected at most {tol:g}"
-        )
-    det = np.linalg.det(R)
-    if det.size and not det.min() > 0:
-        where = worst_item(name, -det)
-        raise ValueError(f"{where} is not a rotation matrix: det R is {det.min():.3g} (a reflection); expected det R = +1")
+    if R.ndim == 2:
+        r = entries(R)
+        if not (_one.is_orthogonal(r, tol) and _one.det(r) > 0):
+            require_finite_entries(r, name)
+            raise not_a_rotation(name, _one.orthogonality_error(r), _one.det(r), tol)
+        return r
+    require_finite(R, name)
+    _check_rotations(*_batch.rotation_test(R), tol, name)
+    return None
 
+
+def _check_rotations(error, det, tol, name):
+    """Raise the not-a-rotation error for the worst item unless every error <= tol and det > 0 (arrays of one shape)."""
+    if error.size and not (error.max() <= tol and det.min() > 0):  # written so that a NaN fails too
+        worst = error if not error.max() <= tol else -det
+        index = np.unravel_index(np.argmax(worst), worst.shape)
+        raise not_a_rotation(worst_item(name, worst), error[index], det[index], tol)

@@ -2,37 +2,80 @@
 
 import numpy as np
 
-from ._validate import as_matrices, as_vectors, worst_item
+from . import _batch, _one
+from ._validate import (
+    as_matrices, as_vectors, components, entries, matrix, not_skew, require_finite, require_finite_entries, worst_item,
+)
 
 #: How far from skew-symmetric a matrix may be before ``vee`` refuses it (absolute, per entry).
 SKEW_TOLERANCE = 1e-9
 
 
 def skew(w):
-    """The 3x3 skew-symmetric matrix [w] with [w] y = w x y (book eq. eq-skew).
+    r"""The skew-symmetric matrix :math:`[w]`, with :math:`[w]\,y = w \times y` (:eq:`eq-skew`).
 
-    Works on one vector (3,) or a batch (..., 3) -> (..., 3, 3).
+    Parameters
+    ----------
+    w : array_like, shape (3,) or (..., 3)
+        One vector, or a batch of vectors along leading axes.
 
+    Returns
+    -------
+    ndarray, shape (3, 3) or (..., 3, 3)
+        :math:`[w]`, for each vector of a batch.
+
+    Raises
+    ------
+    ValueError
+        If ``w`` is not real, not of shape (..., 3), or has a NaN or infinite entry.
+
+    Notes
+    -----
+    One vector takes the one-item path (``_one.skew``, Python floats); a batch the vectorised
+    one (``_batch.skew``).
+
+    Examples
+    --------
     >>> skew([1, 2, 3])
     array([[ 0., -3.,  2.],
            [ 3.,  0., -1.],
            [-2.,  1.,  0.]])
     """
     w = as_vectors(w, "w")
-    W = np.zeros(w.shape + (3,))
-    x, y, z = w[..., 0], w[..., 1], w[..., 2]
-    W[..., 0, 1], W[..., 0, 2] = -z, y
-    W[..., 1, 0], W[..., 1, 2] = z, -x
-    W[..., 2, 0], W[..., 2, 1] = -y, x
-    return W
+    if w.ndim == 1:
+        return matrix(_one.skew(*components(w, "w")))
+    require_finite(w, "w")
+    return _batch.skew(w)
 
 
 def vee(W, tol=SKEW_TOLERANCE):
-    """The vector w with [w] = W, the inverse of :func:`skew` (book eq. eq-skew).
+    r"""The vector :math:`w` with :math:`[w] = W`, the inverse of :func:`skew` (:eq:`eq-skew`).
 
-    Uses the skew part (W - W^T)/2. Raises ValueError if W is not skew-symmetric:
-    |W + W^T|/2 must be at most ``tol`` in every entry.
+    Parameters
+    ----------
+    W : array_like, shape (3, 3) or (..., 3, 3)
+        One skew-symmetric matrix, or a batch of them.
+    tol : float, optional
+        How far from skew-symmetric ``W`` may be: every entry of :math:`|W + W^{\mathsf T}|/2`
+        must be at most ``tol``. Within it, the skew part :math:`(W - W^{\mathsf T})/2` is used.
 
+    Returns
+    -------
+    ndarray, shape (3,) or (..., 3)
+
+    Raises
+    ------
+    ValueError
+        If ``W`` is not real, not of shape (..., 3, 3), has a NaN or infinite entry, or is not
+        skew-symmetric within ``tol`` (the message names the worst matrix of a batch).
+
+    Notes
+    -----
+    One matrix takes the one-item path (``_one.vee``, Python floats); a batch the vectorised
+    one (``_batch.vee``).
+
+    Examples
+    --------
     >>> vee([[0, -3, 2], [3, 0, -1], [-2, 1, 0]])
     array([1., 2., 3.])
     >>> vee(np.eye(3))
@@ -45,22 +88,14 @@ def vee(W, tol=SKEW_TOLERANCE):
     ValueError: W[1] is not skew-symmetric: |W + W^T|/2 reaches 1; expected at most 1e-09
     """
     W = as_matrices(W, "W")
-    sym_part = np.max(np.abs(W + np.swapaxes(W, -1, -2)), axis=(-2, -1)) / 2
-    if sym_part.size and sym_part.max() > tol:
-        raise ValueError(
-            f"{worst_item('W', sym_part)} is not skew-symmetric: |W + W^T|/2 reaches {sym_part.max():.3g};"
-            f" expected at most {tol:g}"
-        )
-    return skew_part_vector(W)
-
-
-def skew_part_vector(W):
-    """vee((W - W^T)/2) without any check: the axial vector of the skew part of W.
-
-    >>> skew_part_vector(np.array([[1.0, -3.0, 2.0], [3.0, 1.0, -1.0], [-2.0, 1.0, 1.0]]))
-    array([1., 2., 3.])
-    """
-    return 0.5 * np.stack(
-        [W[..., 2, 1] - W[..., 1, 2], W[..., 0, 2] - W[..., 2, 0], W[..., 1, 0] - W[..., 0, 1]],
-        axis=-1,
-    )
+    if W.ndim == 2:
+        w = entries(W)
+        if not _one.is_skew(w, tol):
+            require_finite_entries(w, "W")
+            raise not_skew("W", _one.skew_defect(w), tol)
+        return np.array(_one.vee(w))
+    require_finite(W, "W")
+    defect = _batch.skew_defect(W)
+    if defect.size and not defect.max() <= tol:
+        raise not_skew(worst_item("W", defect), defect.max(), tol)
+    return _batch.vee(W)

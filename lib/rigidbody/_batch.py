@@ -1,0 +1,288 @@
+"""The batch path: the formulas of ``_one.py``, vectorised over a batch of n items.
+
+A call with more than one item (any leading axes, flattened here to n) runs these. The simple
+ones are a few whole-array numpy operations. exp3 and log3 compute each entry of their result
+from a few entries of their input with some fifty elementwise operations; on 10^6 items they
+run block by block (``_blocks.map_blocks``) on rows that stay in cache: a block holds the items
+as rows, ``w[i]`` the component w_i of every item and ``r[3 i + j]`` the entry R_ij (0-based:
+``r[0]`` is r11, ``r[5]`` is r23), and the kernel writes into preallocated buffers. Each line
+says which term of the formula its buffer holds; a buffer reused for another term gets a new name.
+
+Inputs are already checked for shape and finiteness (``_validate.py``); tests/test_rigidbody_paths.py
+holds every function here to its one-item twin in ``_one.py``.
+"""
+
+import numpy as np
+
+from ._blocks import map_blocks
+from ._validate import norm_overflows, vector_norms
+
+#: exp3 clamps θ to at least this: sin(θ/2)/θ at θ = 0 becomes its exact limit 1/2.
+TINY = 1e-300
+#: log3 clamps its divisors to at least this (the smallest positive float): 0/0 becomes 0.
+SMALLEST = np.finfo(float).smallest_subnormal
+
+
+def entry(i, j):
+    """The row of a block holding the entry R_ij (0-based i, j): R is stored row by row.
+
+    >>> entry(0, 0), entry(1, 2), entry(2, 1)
+    (0, 5, 7)
+    """
+    return 3 * i + j
+
+
+# --- skew and vee (eq-skew) ----------------------------------------------------------------
+
+def skew(w):
+    """[w] for each row of w (n, 3) -> (n, 3, 3) (eq-skew)."""
+    x, y, z = w[..., 0], w[..., 1], w[..., 2]
+    W = np.zeros(w.shape + (3,))
+    W[..., 0, 1], W[..., 0, 2] = -z, y
+    W[..., 1, 0], W[..., 1, 2] = z, -x
+    W[..., 2, 0], W[..., 2, 1] = -y, x
+    return W
+
+
+def vee(W):
+    """vee((W - W^T)/2) for each W (..., 3, 3) -> (..., 3): the vector of the skew part (eq-skew)."""
+    return np.stack(
+        [(W[..., 2, 1] - W[..., 1, 2]) / 2, (W[..., 0, 2] - W[..., 2, 0]) / 2, (W[..., 1, 0] - W[..., 0, 1]) / 2],
+        axis=-1,
+    )
+
+
+def skew_defect(W):
+    """max |W + W^T|/2 over the entries of each W (..., 3, 3)."""
+    return np.max(np.abs(W + np.swapaxes(W, -1, -2)), axis=(-2, -1)) / 2
+
+
+# --- SO(3) (eq-so3) ------------------------------------------------------------------------
+
+def _orthogonality_deviations(r, gram):
+    """The six distinct entries (i <= j) of R^T R - I for each item of a block r (9, m), one
+    after another in the buffer ``gram`` (length m): use each before asking for the next (eq-so3).
+
+    Entry (i, j) of R^T R is column i of R dotted with column j, as in ``_one.is_orthogonal``.
+    """
+    columns = (r[0::3], r[1::3], r[2::3])  # columns[j] is the (3, m) column j of every R
+    for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)):
+        np.einsum("km,km->m", columns[i], columns[j], out=gram)  # (R^T R)_ij
+        if i == j:
+            gram -= 1.0  # (R^T R - I)_ii
+        yield gram
+
+
+def _det(r, det, scratch):
+    """det R, expanded along the first row as in ``_one.det``, for each item of a block r (9, m),
+    into ``det``; ``scratch`` is a (2, m) buffer. (Computed with a temporary per product, the
+    rotation test took twice as long.)"""
+    minor, product = scratch
+    np.multiply(r[entry(1, 1)], r[entry(2, 2)], out=det)
+    det -= np.multiply(r[entry(1, 2)], r[entry(2, 1)], out=product)  # r22 r33 - r23 r32
+    det *= r[entry(0, 0)]  # r11 (r22 r33 - r23 r32)
+    np.multiply(r[entry(1, 0)], r[entry(2, 2)], out=minor)
+    minor -= np.multiply(r[entry(1, 2)], r[entry(2, 0)], out=product)  # r21 r33 - r23 r31
+    minor *= r[entry(0, 1)]
+    det -= minor  # - r12 (r21 r33 - r23 r31)
+    np.multiply(r[entry(1, 0)], r[entry(2, 1)], out=minor)
+    minor -= np.multiply(r[entry(1, 1)], r[entry(2, 0)], out=product)  # r21 r32 - r22 r31
+    minor *= r[entry(0, 2)]
+    det += minor  # + r13 (r21 r32 - r22 r31)
+    return det
+
+
+def _rotation_defects(r, error, det):
+    """Write max |R^T R - I| into ``error`` and det R into ``det`` for each item of a block r (9, m)."""
+    scratch = np.empty((2, r.shape[1]))
+    error.fill(0.0)
+    for deviation in _orthogonality_deviations(r, scratch[0]):
+        np.maximum(error, np.abs(deviation, out=deviation), out=error)  # max |R^T R - I| so far
+    _det(r, det, scratch)
+
+
+def _block_rotation_summary(r):
+    """(max |R^T R - I|, min det R) over all the items of a block r (9, m): the same test as
+    ``_rotation_defects``, reduced over the block (which is cheaper than keeping a figure per item)."""
+    scratch = np.empty((3, r.shape[1]))
+    error = 0.0
+    for deviation in _orthogonality_deviations(r, scratch[0]):
+        error = np.maximum(error, np.maximum(deviation.max(), -deviation.min()))  # NaN propagates
+    return error, _det(r, scratch[0], scratch[1:]).min()
+
+
+def rotation_test(R):
+    """(max |R^T R - I|, det R) for each matrix of a batch R (..., 3, 3): two arrays of its batch shape."""
+    with np.errstate(over="ignore", invalid="ignore"):  # huge entries give inf or NaN: not a rotation
+        error, det = map_blocks(lambda r, out: _rotation_defects(r, out[0], out[1]), R.reshape(-1, 9), (1, 1))
+    return error.reshape(R.shape[:-2]), det.reshape(R.shape[:-2])
+
+
+def _dot(a, b):
+    """Row-wise dot product of (3, m) arrays, elementwise so that each item's result does not
+    depend on the batch it came in (einsum may sum in a different order for other sizes)."""
+    product = a[0] * b[0]
+    product += a[1] * b[1]
+    product += a[2] * b[2]
+    return product
+
+
+# --- the exponential: Rodrigues' formula in half angles (eq-rodrigues, eq-half-angle) ---------
+
+def exp3(w):
+    """e^[w] for each row of w (n, 3) -> (n, 3, 3): the formula of ``_one.rot``, block by block."""
+    with np.errstate(over="ignore"):  # |w|^2 may overflow; _reduce_large_angles handles it
+        (R,) = map_blocks(_exp3_block, w, (9,))
+    return R.reshape(-1, 3, 3)
+
+
+def _exp3_block(w, R):
+    """One block of exp3: w (3, m) holds w_x, w_y, w_z (a scratch copy, overwritten); R (9, m) receives R_ij.
+
+    R = I + 2c [q] + 2 [q]^2 with q = sin(θ/2) ω̂ = (sin(θ/2)/θ) w and c = cos(θ/2), entry by entry
+    as in ``_one.rot``: R_ii = c^2 + q_i^2 - (q_j^2 + q_k^2), R_ij = 2 q_i q_j - 2c q_k and
+    R_ji = 2 q_i q_j + 2c q_k for (i, j, k) = (x, y, z), (y, z, x), (z, x, y).
+    """
+    squares = w * w  # w_x^2, w_y^2, w_z^2
+    theta = squares[0] + squares[1]
+    theta += squares[2]  # θ^2 = |w|^2
+    if not theta.max() < np.inf:  # |w|^2 overflowed: reduce those angles, then square again
+        _reduce_large_angles(w, theta)
+        np.multiply(w, w, out=squares)
+        np.add(squares[0], squares[1], out=theta)
+        theta += squares[2]
+    np.sqrt(theta, out=theta)  # θ
+    sin_half_over_theta, cos_half = _half_angle_terms(theta)
+    q = np.multiply(w, sin_half_over_theta, out=w)  # q = sin(θ/2) ω̂ (in w's buffer)
+    q_squares = np.multiply(q, q, out=squares)  # q_x^2, q_y^2, q_z^2 (in squares' buffer)
+    cos_half_squared = np.multiply(cos_half, cos_half, out=theta)  # c^2 (in θ's buffer: θ is no longer needed)
+    scratch = sin_half_over_theta  # no longer needed either: its buffer holds the terms below in turn
+    for i, j, k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+        others = np.add(q_squares[j], q_squares[k], out=scratch)  # q_j^2 + q_k^2
+        diagonal = np.add(cos_half_squared, q_squares[i], out=R[entry(i, i)])  # c^2 + q_i^2
+        diagonal -= others  # R_ii = c^2 + q_i^2 - (q_j^2 + q_k^2)
+    two_cos_half = np.multiply(cos_half, 2.0, out=cos_half)  # 2c (in cos_half's buffer)
+    symmetric = cos_half_squared  # c^2 is no longer needed: its buffer holds 2 q_i q_j in turn
+    for i, j, k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+        np.multiply(q[i], q[j], out=symmetric)  # q_i q_j
+        symmetric += symmetric  # 2 q_i q_j
+        turn = np.multiply(two_cos_half, q[k], out=scratch)  # 2c q_k
+        np.subtract(symmetric, turn, out=R[entry(i, j)])  # R_ij = 2 q_i q_j - 2c q_k
+        np.add(symmetric, turn, out=R[entry(j, i)])  # R_ji = 2 q_i q_j + 2c q_k
+
+
+def _half_angle_terms(theta):
+    """sin(θ/2)/θ and cos(θ/2) for θ >= 0 (a 1-D array, left unchanged), from one tangent τ = tan(θ/4).
+
+    sin(θ/2) = 2τ/(1 + τ^2) and cos(θ/2) = (1 - τ)(1 + τ)/(1 + τ^2): one np.tan costs a third of
+    np.sin and np.cos together, and for every θ > 0 these quotients are accurate in floating
+    point (for tiny θ, tan rounds to its argument). θ is clamped to 1e-300, where
+    sin(θ/2)/θ rounds to its limit 1/2 exactly: that is all θ = 0 needs.
+    """
+    theta = np.maximum(theta, TINY)  # θ, and 1e-300 for θ = 0
+    tau = np.multiply(theta, 0.25)
+    np.tan(tau, out=tau)  # τ = tan(θ/4)
+    one_plus_tau_squared = tau * tau
+    one_plus_tau_squared += 1.0  # 1 + τ^2
+    sin_half_over_theta = np.multiply(tau, 2.0)  # 2τ
+    sin_half_over_theta /= one_plus_tau_squared  # sin(θ/2)
+    sin_half_over_theta /= theta  # sin(θ/2)/θ
+    cos_half = np.subtract(1.0, tau)  # 1 - τ
+    tau += 1.0  # tau's buffer now holds 1 + τ
+    one_plus_tau = tau
+    cos_half *= one_plus_tau  # (1 - τ)(1 + τ)
+    cos_half /= one_plus_tau_squared  # cos(θ/2)
+    return sin_half_over_theta, cos_half
+
+
+def _reduce_large_angles(w, theta_squared):
+    """Replace each w with |w|^2 past float range by an equivalent rotation vector, |w'| < 2π."""
+    large = ~np.isfinite(theta_squared)
+    theta = vector_norms(w[:, large].T)
+    if not np.isfinite(theta).all():
+        raise norm_overflows("w")
+    reduced = 4.0 * np.arctan(np.tan(0.25 * theta))  # congruent to θ modulo 4π: the same rotation
+    w[:, large] *= reduced / theta
+
+
+def axis_angle(w):
+    """(ω̂, θ) for each row of w (..., 3), with ω̂ = (1, 0, 0) where θ = 0."""
+    theta = vector_norms(w)
+    zero = theta == 0
+    omega_hat = np.where(zero[..., None], np.array([1.0, 0.0, 0.0]), w / np.where(zero, 1.0, theta)[..., None])
+    return omega_hat, theta
+
+
+# --- the logarithm (eq-log-theta, eq-log-atan2, eq-log-pi) -----------------------------------
+
+def log3(R, check):
+    """Exponential coordinates of each R (n, 3, 3) -> (n, 3), and, with ``check``, whether
+    every R passed the rotation test with ``tol``: the (max |R^T R - I|, min det R) over the
+    batch, computed in the same pass over each block (else None)."""
+    summaries = []  # (max |R^T R - I|, min det R) of each block
+    with np.errstate(over="ignore", invalid="ignore"):  # entries far from [-1, 1] fail the check
+        (w,) = map_blocks(lambda r, out: summaries.append(_log3_block(r, out, check)), R.reshape(-1, 9), (3,))
+    if not check:
+        return w, None
+    errors, dets = zip(*summaries) if summaries else ((0.0,), (1.0,))
+    return w, (np.max(errors), np.min(dets))
+
+
+def _log3_block(r, w, check):
+    """One block of log3: r (9, m) holds R_ij in r[entry(i, j)]; w (3, m) receives ω̂θ. With
+    ``check``, returns the block's (max |R^T R - I|, min det R) (``_block_rotation_summary``).
+
+    The formula of ``_one.log3`` on doubled quantities, which leave θ and the axis unchanged:
+    t = tr R - 1 = 2 cos θ, u = vee(R - R^T) = 2 sin θ ω̂, θ = atan2(|u|, t); up to π/2,
+    w = (θ/|u|) u; past it, the column of K = R + R^T - t I = 2 (1 - cos θ) ω̂ ω̂^T with the
+    largest diagonal entry, scaled to length θ and signed by u. Both are computed for every
+    item and the right one kept, so that the block needs no branch.
+    """
+    summary = _block_rotation_summary(r) if check else None
+    t = r[entry(0, 0)] + r[entry(1, 1)]
+    t += r[entry(2, 2)]
+    t -= 1.0  # t = tr R - 1 = 2 cos θ
+    u = np.empty_like(w)
+    np.subtract(r[entry(2, 1)], r[entry(1, 2)], out=u[0])  # u = vee(R - R^T) = 2 sin θ ω̂
+    np.subtract(r[entry(0, 2)], r[entry(2, 0)], out=u[1])
+    np.subtract(r[entry(1, 0)], r[entry(0, 1)], out=u[2])
+    u_norm = np.sqrt(_dot(u, u))  # |u| = 2 sin θ
+    if u_norm.min() < 1e-150:  # there u_i^2 lost digits to underflow (θ < 1e-150): |u| without squares
+        underflowed = u_norm < 1e-150
+        u_norm[underflowed] = vector_norms(u[:, underflowed].T)
+    theta = np.arctan2(u_norm, t)  # θ in [0, π]
+    # Past π/2: K = R + R^T - t I. Its diagonal K_jj = 2 R_jj - t and off-diagonal K_ij = R_ij + R_ji
+    k11, k22, k33 = diagonal = r[0::4] * 2.0  # 2 R_11, 2 R_22, 2 R_33 (rows 0, 4, 8)
+    diagonal -= t  # K_11, K_22, K_33
+    k23 = r[entry(1, 2)] + r[entry(2, 1)]
+    k13 = r[entry(0, 2)] + r[entry(2, 0)]
+    k12 = r[entry(0, 1)] + r[entry(1, 0)]
+    first = k11 >= k22
+    first &= k11 >= k33  # column 1 has the largest diagonal entry
+    second = k22 >= k33  # else column 2, unless column 3
+    k = np.stack([  # that column, (K_1j, K_2j, K_3j)
+        np.where(first, k11, np.where(second, k12, k13)),
+        np.where(first, k12, np.where(second, k22, k23)),
+        np.where(first, k13, np.where(second, k23, k33)),
+    ])
+    k_norm = np.sqrt(_dot(k, k))  # |K_j| >= K_jj = 2 (1 - cos θ) ω̂_j^2 >= 2/3 where it is used
+    k_scale = np.divide(theta, np.maximum(k_norm, SMALLEST, out=k_norm), out=k_norm)  # θ/|K_j|
+    np.copysign(k_scale, _dot(k, u), out=k_scale)  # signed so that w points along u
+    u_scale = np.divide(theta, np.maximum(u_norm, SMALLEST, out=u_norm), out=u_norm)  # θ/|u| (0 where u = 0)
+    obtuse = t < 0.0  # θ > π/2: take the column of K
+    np.copyto(u, k, where=obtuse)
+    np.copyto(u_scale, k_scale, where=obtuse)
+    np.multiply(u, u_scale, out=w)  # w = ω̂θ
+    return summary
+
+
+# --- angular velocity (eq-omega-s, eq-omega-b) -------------------------------------------------
+
+def times_transpose(A, B):
+    """A B^T for each pair of matrices (..., 3, 3)."""
+    return A @ np.swapaxes(B, -1, -2)
+
+
+def transpose_times(A, B):
+    """A^T B for each pair of matrices (..., 3, 3)."""
+    return np.swapaxes(A, -1, -2) @ B

@@ -1,0 +1,223 @@
+"""The one-item path: the book's formulas for one vector or one 3x3 matrix, in plain Python floats.
+
+This is what a call with one item runs (a 3-vector, a 3x3 matrix: the common call from the
+chapters, the exercises and a prompt), and it is the readable reference for the vectorised
+kernels of ``_batch.py``, which compute the same formulas over a batch. tests/test_rigidbody_paths.py
+holds the two paths to each other. Each function is the equation it cites, written as the
+chapter writes it, plus only what floating point needs.
+
+Conventions: a vector arrives as its components ``x, y, z``; a matrix as the tuple of its nine
+entries row by row, ``R = (r11, r12, r13, r21, r22, r23, r31, r32, r33)``; matrices are returned
+the same way. Inputs are already checked for shape and finiteness (``_validate.py``); the public
+function turns the result into a numpy array.
+"""
+
+import math
+
+IDENTITY = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+
+
+# --- skew and vee: [x] y = x × y (eq-skew) --------------------------------------------------
+
+def skew(x, y, z):
+    """[w] for w = (x, y, z) (eq-skew).
+
+    >>> skew(1.0, 2.0, 3.0)
+    (0.0, -3.0, 2.0, 3.0, 0.0, -1.0, -2.0, 1.0, 0.0)
+    """
+    return (0.0, -z, y,
+            z, 0.0, -x,
+            -y, x, 0.0)
+
+
+def vee(W):
+    """The vector of the skew part (W - W^T)/2 of W, the inverse of skew (eq-skew).
+
+    >>> vee(skew(1.0, 2.0, 3.0))
+    (1.0, 2.0, 3.0)
+    """
+    w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
+    return (w32 - w23) / 2, (w13 - w31) / 2, (w21 - w12) / 2
+
+
+def is_skew(W, tol):
+    """True when every entry of (W + W^T)/2 is within ``tol`` of zero (False on a NaN).
+
+    >>> is_skew(skew(1.0, 2.0, 3.0), 0.0), is_skew(IDENTITY, 0.5)
+    (True, False)
+    """
+    w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
+    return (abs(w11) <= tol and abs(w22) <= tol and abs(w33) <= tol
+            and abs(w12 + w21) <= 2 * tol and abs(w13 + w31) <= 2 * tol and abs(w23 + w32) <= 2 * tol)
+
+
+def skew_defect(W):
+    """max |W + W^T|/2 over the entries: how far W is from skew-symmetric.
+
+    >>> skew_defect(IDENTITY)
+    1.0
+    """
+    w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
+    return max(abs(w11), abs(w22), abs(w33), abs(w12 + w21) / 2, abs(w13 + w31) / 2, abs(w23 + w32) / 2)
+
+
+# --- SO(3): R^T R = I, det R = 1 (eq-so3) ----------------------------------------------------
+
+def is_orthogonal(R, tol):
+    """True when R^T R = I within ``tol`` in every entry (False on a NaN) (eq-so3).
+
+    Entry (i, j) of R^T R is column i of R dotted with column j.
+
+    >>> is_orthogonal(IDENTITY, 0.0), is_orthogonal(skew(1.0, 0.0, 0.0), 0.5)
+    (True, False)
+    """
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    return (abs(r11 * r11 + r21 * r21 + r31 * r31 - 1) <= tol
+            and abs(r12 * r12 + r22 * r22 + r32 * r32 - 1) <= tol
+            and abs(r13 * r13 + r23 * r23 + r33 * r33 - 1) <= tol
+            and abs(r11 * r12 + r21 * r22 + r31 * r32) <= tol
+            and abs(r11 * r13 + r21 * r23 + r31 * r33) <= tol
+            and abs(r12 * r13 + r22 * r23 + r32 * r33) <= tol)
+
+
+def orthogonality_error(R):
+    """max |R^T R - I| over the entries (NaN if an entry of R^T R is NaN): the figure an error message quotes.
+
+    >>> orthogonality_error(IDENTITY), orthogonality_error((2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0))
+    (0.0, 3.0)
+    """
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    errors = (
+        abs(r11 * r11 + r21 * r21 + r31 * r31 - 1),
+        abs(r12 * r12 + r22 * r22 + r32 * r32 - 1),
+        abs(r13 * r13 + r23 * r23 + r33 * r33 - 1),
+        abs(r11 * r12 + r21 * r22 + r31 * r32),
+        abs(r11 * r13 + r21 * r23 + r31 * r33),
+        abs(r12 * r13 + r22 * r23 + r32 * r33),
+    )
+    return math.nan if any(map(math.isnan, errors)) else max(errors)
+
+
+def det(R):
+    """det R, expanded along the first row (eq-det-triple: the triple product of the rows).
+
+    >>> det(IDENTITY)
+    1.0
+    """
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    return r11 * (r22 * r33 - r23 * r32) - r12 * (r21 * r33 - r23 * r31) + r13 * (r21 * r32 - r22 * r31)
+
+
+# --- the exponential: Rodrigues' formula (eq-rodrigues) in half angles (eq-half-angle) ---------
+
+def rot(wx, wy, wz, theta):
+    """Rot(ω̂, θ) for a unit axis ω̂ = (wx, wy, wz) and an angle θ (eq-rodrigues), in half angles.
+
+    Rodrigues' formula R = I + sin θ [ω̂] + (1 - cos θ) [ω̂]^2, with sin θ = 2 sin(θ/2) cos(θ/2)
+    and 1 - cos θ = 2 sin^2(θ/2) (eq-half-angle), is R = I + 2c [q] + 2 [q]^2 with
+    q = sin(θ/2) ω̂ and c = cos(θ/2). With [q]^2 = q q^T - |q|^2 I (eq-skew-square) its entries
+    are R_ij = 2 q_i q_j ∓ 2c q_k off the diagonal and R_ii = 1 - 2 (q_j^2 + q_k^2) on it,
+    written c^2 + q_i^2 - (q_j^2 + q_k^2) (equal, as c^2 + |q|^2 = 1), which is more accurate
+    where R_ii is near -1. No 1 - cos θ is ever formed, so small angles keep every digit, and
+    θ = 0 needs no special case.
+
+    >>> [round(r, 12) + 0.0 for r in rot(0.0, 0.0, 1.0, math.pi / 2)]
+    [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+    """
+    s, c = math.sin(theta / 2), math.cos(theta / 2)
+    qx, qy, qz = s * wx, s * wy, s * wz
+    cc, xx, yy, zz = c * c, qx * qx, qy * qy, qz * qz
+    return ((cc + xx) - (yy + zz), 2 * (qx * qy - c * qz), 2 * (qx * qz + c * qy),
+            2 * (qx * qy + c * qz), (cc + yy) - (xx + zz), 2 * (qy * qz - c * qx),
+            2 * (qx * qz - c * qy), 2 * (qy * qz + c * qx), (cc + zz) - (xx + yy))
+
+
+def exp3(x, y, z):
+    """e^[w] for exponential coordinates w = (x, y, z) = ω̂θ: θ = |w|, ω̂ = w/θ, then Rot(ω̂, θ) (eq-rodrigues).
+
+    At θ = 0 the axis is undefined and e^[0] = I. math.hypot neither overflows nor underflows,
+    and math.sin reduces any finite angle exactly, so every finite w is accurate.
+
+    >>> exp3(0.0, 0.0, 0.0) == IDENTITY
+    True
+    """
+    theta = math.hypot(x, y, z)
+    if theta == 0.0:
+        return IDENTITY
+    return rot(x / theta, y / theta, z / theta, theta)
+
+
+def axis_angle(x, y, z):
+    """Split w = (x, y, z) into (ω̂, θ) with θ = |w| >= 0; by convention ω̂ = (1, 0, 0) at θ = 0.
+
+    >>> axis_angle(0.0, 0.0, 2.0)
+    ((0.0, 0.0, 1.0), 2.0)
+    """
+    theta = math.hypot(x, y, z)
+    if theta == 0.0:
+        return (1.0, 0.0, 0.0), 0.0
+    return (x / theta, y / theta, z / theta), theta
+
+
+# --- the logarithm: θ by atan2 (eq-log-atan2), the axis from R - R^T or, past π/2, R + R^T ------
+
+def log3(R):
+    """Exponential coordinates ω̂θ of a rotation R, θ in [0, π] (eq-log-theta, eq-log-atan2).
+
+    The skew part gives v = vee((R - R^T)/2) = sin θ ω̂ (eq-log-axis) and the trace
+    cos θ = (tr R - 1)/2 (eq-trace), so θ = atan2(|v|, cos θ), accurate at both ends. Up to
+    θ = π/2 the axis is v/|v|. Past it, where |v| = sin θ shrinks to rounding noise, the axis
+    comes from the symmetric part (R + R^T)/2 - cos θ I = (1 - cos θ) ω̂ ω̂^T (eq-log-pi at θ = π):
+    its column j with the largest diagonal entry (1 - cos θ) ω̂_j^2 >= (1 - cos θ)/3 is
+    (1 - cos θ) ω̂_j ω̂, parallel to ω̂ and well conditioned even at θ = π; v gives its sign
+    (at θ = π exactly, where v carries no sign, ω̂π and -ω̂π are both correct).
+
+    >>> [round(c, 12) + 0.0 for c in log3(rot(0.0, 0.0, 1.0, 2.0))]
+    [0.0, 0.0, 2.0]
+    """
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    vx, vy, vz = (r32 - r23) / 2, (r13 - r31) / 2, (r21 - r12) / 2
+    cos_theta = (r11 + r22 + r33 - 1) / 2
+    sin_theta = math.hypot(vx, vy, vz)
+    theta = math.atan2(sin_theta, cos_theta)
+    if cos_theta >= 0:  # θ <= π/2: ω̂ = v/|v| (and w = 0 at θ = 0)
+        scale = theta / sin_theta if sin_theta > 0 else 0.0
+        return vx * scale, vy * scale, vz * scale
+    d1, d2, d3 = r11 - cos_theta, r22 - cos_theta, r33 - cos_theta  # diagonal of the symmetric part
+    if d1 >= d2 and d1 >= d3:
+        column = (d1, (r21 + r12) / 2, (r31 + r13) / 2)
+    elif d2 >= d3:
+        column = ((r12 + r21) / 2, d2, (r32 + r23) / 2)
+    else:
+        column = ((r13 + r31) / 2, (r23 + r32) / 2, d3)
+    kx, ky, kz = column
+    scale = math.copysign(theta / math.hypot(kx, ky, kz), kx * vx + ky * vy + kz * vz)
+    return kx * scale, ky * scale, kz * scale
+
+
+# --- angular velocity: [ω_s] = Ṙ R^T (eq-omega-s), [ω_b] = R^T Ṙ (eq-omega-b) -----------------
+
+def times_transpose(A, B):
+    """A B^T: entry (i, j) is row i of A dotted with row j of B.
+
+    >>> times_transpose(skew(0.0, 0.0, 1.0), IDENTITY)
+    (0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    """
+    a11, a12, a13, a21, a22, a23, a31, a32, a33 = A
+    b11, b12, b13, b21, b22, b23, b31, b32, b33 = B
+    return (a11 * b11 + a12 * b12 + a13 * b13, a11 * b21 + a12 * b22 + a13 * b23, a11 * b31 + a12 * b32 + a13 * b33,
+            a21 * b11 + a22 * b12 + a23 * b13, a21 * b21 + a22 * b22 + a23 * b23, a21 * b31 + a22 * b32 + a23 * b33,
+            a31 * b11 + a32 * b12 + a33 * b13, a31 * b21 + a32 * b22 + a33 * b23, a31 * b31 + a32 * b32 + a33 * b33)
+
+
+def transpose_times(A, B):
+    """A^T B: entry (i, j) is column i of A dotted with column j of B.
+
+    >>> transpose_times(IDENTITY, skew(0.0, 0.0, 1.0))
+    (0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    """
+    a11, a12, a13, a21, a22, a23, a31, a32, a33 = A
+    b11, b12, b13, b21, b22, b23, b31, b32, b33 = B
+    return (a11 * b11 + a21 * b21 + a31 * b31, a11 * b12 + a21 * b22 + a31 * b32, a11 * b13 + a21 * b23 + a31 * b33,
+            a12 * b11 + a22 * b21 + a32 * b31, a12 * b12 + a22 * b22 + a32 * b32, a12 * b13 + a22 * b23 + a32 * b33,
+            a13 * b11 + a23 * b21 + a33 * b31, a13 * b12 + a23 * b22 + a33 * b32, a13 * b13 + a23 * b23 + a33 * b33)
