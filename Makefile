@@ -10,7 +10,7 @@ MATHJAX := _mathjax/mathjax/es5/tex-chtml.js
 CHROMIUM := /usr/bin/chromium /usr/bin/chromedriver
 SUDO := $(shell test "$$(id -u)" -eq 0 || echo sudo)
 
-.PHONY: setup mathjax browser book test bench exercises clean
+.PHONY: setup mathjax browser book lint test bench exercises clean
 
 setup: $(INSTALLED)
 
@@ -37,7 +37,11 @@ book: setup mathjax
 	$(BIN)/jupyter-book build . -W -n --keep-going
 	@echo "Book built: open $(CURDIR)/_build/html/index.html"
 
-test: book browser
+# ruff, pinned in requirements.txt, configured in ruff.toml
+lint: setup
+	$(BIN)/ruff check lib tests bench _ext conftest.py
+
+test: lint book browser
 	$(BIN)/python -m pytest
 
 bench: setup mathjax

@@ -50,7 +50,7 @@ def main():
         notebooks = executed_notebooks(path_output)
         rebuild = build(path_output)
     print(f"{len(notebooks)} notebooks executed: {', '.join(p.stem for p in notebooks)}")
-    for (what, target), (wall, cpu) in zip(TARGETS.items(), (clean, rebuild)):
+    for (what, target), (wall, cpu) in zip(TARGETS.items(), (clean, rebuild), strict=True):
         verdict = "within" if wall < target else "OVER"
         print(f"{what:40s} {wall:6.1f} s wall, {cpu:6.1f} s CPU   (target < {target:.0f} s wall: {verdict})")
 

@@ -9,9 +9,9 @@ from importlib.metadata import version
 import modern_robotics as mr
 import numpy as np
 import scipy
+from rigidbody import exp3, log3
 from scipy.spatial.transform import Rotation
 
-from rigidbody import exp3, log3
 from tests.rigidbody_reference import exp_errors, hard_rotation_vectors, log_errors, random_rotation_vectors
 
 N = 10**6

@@ -98,7 +98,7 @@ def mp_log3(R):
         j = max(range(3), key=lambda i: K[i, i])
         column = [K[i, j] for i in range(3)]
         norm = mp.sqrt(sum(c * c for c in column))
-        sign = 1 if sum(a * b for a, b in zip(column, u)) >= 0 else -1
+        sign = 1 if sum(a * b for a, b in zip(column, u, strict=True)) >= 0 else -1
         return [sign * theta * c / norm for c in column]
 
 
@@ -147,7 +147,7 @@ def log_errors(log3, w):
     True
     """
     ours = log3(exactly_rounded_rotations(w))
-    return np.array([float(representative_error([mp.mpf(float(c)) for c in out], v)) for out, v in zip(ours, w)])
+    return np.array([float(representative_error([mp.mpf(float(c)) for c in out], v)) for out, v in zip(ours, w, strict=True)])
 
 
 def representative_error(out, w):
@@ -162,7 +162,7 @@ def representative_error(out, w):
         exact = [mp.mpf(float(c)) for c in w]
         theta = mp.sqrt(sum(c * c for c in exact))
         candidates = [exact] + ([[c - 2 * mp.pi * c / theta for c in exact]] if theta > 0 else [])
-        return min(max(abs(o - c) for o, c in zip(out, cand)) for cand in candidates)
+        return min(max(abs(o - c) for o, c in zip(out, cand, strict=True)) for cand in candidates)
 
 
 def rotation_vector_distance(a, b):

@@ -5,10 +5,15 @@ path (each item alone) and the batch path (all items in one call), to the same b
 import mpmath as mp
 import numpy as np
 import pytest
-
 from rigidbody import exp3, log3
 from rigidbody_reference import (
-    DIGITS, exp_errors, hard_rotation_vectors, log_errors, mp_exp3, mp_log3, random_rotation_vectors,
+    DIGITS,
+    exp_errors,
+    hard_rotation_vectors,
+    log_errors,
+    mp_exp3,
+    mp_log3,
+    random_rotation_vectors,
     representative_error,
 )
 

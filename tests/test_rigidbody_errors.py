@@ -4,10 +4,17 @@ import re
 
 import numpy as np
 import pytest
-
 from rigidbody import (
-    axis_angle, body_angular_velocity, exp3, expm_series, is_rotation, log3, rot, skew,
-    spatial_angular_velocity, vee,
+    axis_angle,
+    body_angular_velocity,
+    exp3,
+    expm_series,
+    is_rotation,
+    log3,
+    rot,
+    skew,
+    spatial_angular_velocity,
+    vee,
 )
 
 E = np.eye(3)
@@ -69,7 +76,7 @@ def test_long_inputs_are_quoted_shortened():
 def test_vee_of_a_matrix_that_is_not_skew_symmetric():
     with pytest.raises(ValueError, match=r"W is not skew-symmetric: \|W \+ W\^T\|/2 reaches 0\.5; expected at most 1e-09"):
         vee(skew([1, 2, 3]) + np.diag([0.5, 0.0, 0.0]))
-    with pytest.raises(ValueError, match="reaches 0.001; expected at most 0.0001"):
+    with pytest.raises(ValueError, match=r"reaches 0\.001; expected at most 0\.0001"):
         vee(skew([1, 2, 3]) + np.diag([1e-3, 0.0, 0.0]), tol=1e-4)
 
 
@@ -182,7 +189,7 @@ def test_angular_velocity_needs_a_tangent_vector(function, product):
 def test_rotation_tests_refuse_entries_whose_products_overflow():
     R = np.array([[1e200, -1e200, 0.0], [1e200, 1e200, 0.0], [0.0, 0.0, 1.0]])  # R^T R has inf - inf = NaN
     for item in (R, R[None]):  # the one-item and the batch path
-        with pytest.raises(ValueError, match="R is not a rotation matrix|R\\[0\\] is not a rotation matrix"):
+        with pytest.raises(ValueError, match=r"R is not a rotation matrix|R\[0\] is not a rotation matrix"):
             log3(item)
         with pytest.raises(ValueError, match="is not a rotation matrix"):
             spatial_angular_velocity(item, np.zeros((3, 3)))

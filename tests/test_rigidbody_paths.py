@@ -12,13 +12,16 @@ import math
 
 import numpy as np
 import pytest
+import rigidbody as rb
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-
-import rigidbody as rb
 from rigidbody_reference import (
-    HARD_ANGLES, HARD_AXES, hard_rotation_vectors, random_rotation_vectors, rotation_vector_distance,
+    HARD_ANGLES,
+    HARD_AXES,
+    hard_rotation_vectors,
+    random_rotation_vectors,
+    rotation_vector_distance,
 )
 
 EPS = np.finfo(float).eps
@@ -79,17 +82,19 @@ def tangent(R, v):
     return rb.skew(v) @ R
 
 
+TANGENT_CASES = [(R, tangent(R, w)) for R, w in zip(HARD_R, HARD[::-1], strict=True)]
+
 #: function name -> (agreement test, its arguments on the hard cases)
 PATHS = {
     "skew": (vector_paths_agree(rb.skew), [(w,) for w in HARD]),
     "vee": (vector_paths_agree(rb.vee), [(rb.skew(w),) for w in HARD]),
     "is_rotation": (rotation_paths_agree, [(R,) for R in HARD_R] + [(R + 1e-9,) for R in HARD_R]),
     "exp3": (exp3_paths_agree, [(w,) for w in HARD]),
-    "rot": (rot_paths_agree, [(axis, angle) for axis in HARD_AXES for angle in HARD_ANGLES + (-2.0, 40.0)]),
+    "rot": (rot_paths_agree, [(axis, angle) for axis in HARD_AXES for angle in (*HARD_ANGLES, -2.0, 40.0)]),
     "axis_angle": (axis_angle_paths_agree, [(w,) for w in HARD]),
     "log3": (log3_paths_agree, [(R,) for R in HARD_R]),
-    "spatial_angular_velocity": (vector_paths_agree(rb.spatial_angular_velocity), [(R, tangent(R, w)) for R, w in zip(HARD_R, HARD[::-1])]),
-    "body_angular_velocity": (vector_paths_agree(rb.body_angular_velocity), [(R, tangent(R, w)) for R, w in zip(HARD_R, HARD[::-1])]),
+    "spatial_angular_velocity": (vector_paths_agree(rb.spatial_angular_velocity), TANGENT_CASES),
+    "body_angular_velocity": (vector_paths_agree(rb.body_angular_velocity), TANGENT_CASES),
 }
 
 

@@ -5,12 +5,14 @@ pin down where modern_robotics is wrong, and why."""
 import modern_robotics as mr
 import numpy as np
 import pytest
-from scipy.spatial.transform import Rotation
-
 from rigidbody import exp3, log3, vee
 from rigidbody_reference import (
-    exactly_rounded_rotations, hard_rotation_vectors, random_rotation_vectors, rotation_vector_distance,
+    exactly_rounded_rotations,
+    hard_rotation_vectors,
+    random_rotation_vectors,
+    rotation_vector_distance,
 )
+from scipy.spatial.transform import Rotation
 
 RANDOM = random_rotation_vectors(10_000, seed=11)
 HARD = hard_rotation_vectors()

@@ -4,7 +4,6 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-
 from rigidbody import exp3, is_rotation, log3, skew, vee
 from rigidbody_reference import HARD_ANGLES, HARD_AXES, rotation_vector_distance
 
@@ -88,10 +87,10 @@ def test_batches_of_any_shape_agree_with_their_items_alone(ws, shape):
     w = np.array(ws, dtype=float).reshape(len(ws), 3)
     if shape != (-1,) and len(ws) % 2:
         w = w[:-1]
-    w = w.reshape(shape + (3,))
+    w = w.reshape((*shape, 3))
     R = exp3(w)
     flat_w, flat_R = w.reshape(-1, 3), R.reshape(-1, 3, 3)
-    assert R.shape == w.shape + (3,)
+    assert R.shape == (*w.shape, 3)
     assert all(np.array_equal(flat_R[i], exp3(flat_w[i : i + 1])[0]) for i in range(len(flat_w)))
     assert np.array_equal(log3(R).reshape(-1, 3), np.array([log3(r[None])[0] for r in flat_R]).reshape(-1, 3))
     assert np.array_equal(is_rotation(R), np.ones(w.shape[:-1], dtype=bool))

@@ -1,13 +1,22 @@
 """Unit tests of rigidbody: known values, hard inputs (theta near 0 and pi, coordinate axes,
 noise, traces just outside [-1, 3]), batch shapes, angular velocity and the matrix series."""
 
+import itertools
+
 import numpy as np
 import pytest
 import scipy.linalg
-
 from rigidbody import (
-    axis_angle, body_angular_velocity, exp3, expm_series, is_rotation, log3, rot, skew,
-    spatial_angular_velocity, vee,
+    axis_angle,
+    body_angular_velocity,
+    exp3,
+    expm_series,
+    is_rotation,
+    log3,
+    rot,
+    skew,
+    spatial_angular_velocity,
+    vee,
 )
 from rigidbody._batch import _half_angle_terms
 from rigidbody.exponential import _unit_axes
@@ -33,9 +42,9 @@ def test_skew_of_basis_vectors_are_the_generators():
 
 @pytest.mark.parametrize("batch", [(), (0,), (5,), (2, 3), (0, 4)])
 def test_skew_and_vee_keep_batch_shapes(batch):
-    w = np.random.default_rng(1).normal(size=batch + (3,))
+    w = np.random.default_rng(1).normal(size=(*batch, 3))
     W = skew(w)
-    assert W.shape == batch + (3, 3)
+    assert W.shape == (*batch, 3, 3)
     assert np.array_equal(vee(W), w)
 
 
@@ -57,7 +66,7 @@ def test_is_rotation_on_single_matrices():
 
 @pytest.mark.parametrize("batch", [(0,), (4,), (2, 3)])
 def test_is_rotation_on_batches(batch):
-    w = np.random.default_rng(2).normal(size=batch + (3,))
+    w = np.random.default_rng(2).normal(size=(*batch, 3))
     R = exp3(w)
     ok = is_rotation(R)
     assert ok.shape == batch and ok.dtype == bool and ok.all()
@@ -128,10 +137,10 @@ def test_the_batch_half_angle_terms_have_the_right_limits_and_values():
 
 @pytest.mark.parametrize("batch", [(), (0,), (7,), (2, 3), (3, 0, 2)])
 def test_exp3_and_log3_keep_batch_shapes(batch):
-    w = random_rotation_vectors(int(np.prod(batch)), seed=4).reshape(batch + (3,))
+    w = random_rotation_vectors(int(np.prod(batch)), seed=4).reshape((*batch, 3))
     R = exp3(w)
-    assert R.shape == batch + (3, 3)
-    assert log3(R).shape == batch + (3,)
+    assert R.shape == (*batch, 3, 3)
+    assert log3(R).shape == (*batch, 3)
     assert np.allclose(log3(R), w, atol=1e-13, rtol=0)
 
 
@@ -173,7 +182,7 @@ def test_axis_angle_splits_and_reproduces_exp3():
 
 # --- log3 ---------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("theta", SMALL_ANGLES + (0.5, np.pi / 2, 2.0) + NEAR_PI)
+@pytest.mark.parametrize("theta", (*SMALL_ANGLES, 0.5, np.pi / 2, 2.0, *NEAR_PI))
 @pytest.mark.parametrize("axis", [[1, 0, 0], [0, -1, 0], [0, 0, 1], [0.36, -0.48, 0.8], [1, 1e-8, 0]])
 def test_log3_recovers_the_rotation_vector(theta, axis):
     w = theta * _unit_axes(axis)
@@ -205,7 +214,7 @@ def test_log3_with_traces_rounded_outside_the_interval():
     assert np.abs(log3(near_pi) - [0.0, 0.0, np.pi - 1e-9]).max() < 1e-15
 
 
-@pytest.mark.parametrize("theta", (0.0,) + SMALL_ANGLES + (1.0, 2.5) + NEAR_PI + (np.pi,))
+@pytest.mark.parametrize("theta", (0.0, *SMALL_ANGLES, 1.0, 2.5, *NEAR_PI, np.pi))
 def test_log3_of_noisy_rotations_is_finite_and_close(theta):
     """With 1e-10 noise on R, log3 is within ~1e-10 of the clean answer (near pi: of one of its
     two representatives, since noise of 1e-10 cannot fix the sign of an angle within 1e-10 of pi)."""
@@ -280,7 +289,7 @@ def test_expm_series_converges_to_exp3_for_skew_matrices():
     for w in hard_rotation_vectors()[::7]:
         errors = [np.abs(expm_series(skew(w), n) - exp3(w)).max() for n in (5, 10, 20, 30)]
         assert errors[-1] < 1e-14
-        assert all(a >= b for a, b in zip(errors, errors[1:]))
+        assert all(a >= b for a, b in itertools.pairwise(errors))
 
 
 def test_expm_series_converges_to_scipy_expm_for_a_general_matrix():

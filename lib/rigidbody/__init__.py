@@ -12,14 +12,14 @@ from .rotation import is_rotation
 from .skew import skew, vee
 
 __all__ = [
-    "skew",
-    "vee",
-    "is_rotation",
-    "rot",
-    "exp3",
-    "log3",
     "axis_angle",
-    "expm_series",
-    "spatial_angular_velocity",
     "body_angular_velocity",
+    "exp3",
+    "expm_series",
+    "is_rotation",
+    "log3",
+    "rot",
+    "skew",
+    "spatial_angular_velocity",
+    "vee",
 ]

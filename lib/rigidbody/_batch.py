@@ -37,7 +37,7 @@ def entry(i, j):
 def skew(w):
     """[w] for each row of w (n, 3) -> (n, 3, 3) (eq-skew)."""
     x, y, z = w[..., 0], w[..., 1], w[..., 2]
-    W = np.zeros(w.shape + (3,))
+    W = np.zeros((*w.shape, 3))
     W[..., 0, 1], W[..., 0, 2] = -z, y
     W[..., 1, 0], W[..., 1, 2] = z, -x
     W[..., 2, 0], W[..., 2, 1] = -y, x
@@ -224,7 +224,7 @@ def log3(R, check):
         (w,) = map_blocks(lambda r, out: summaries.append(_log3_block(r, out, check)), R.reshape(-1, 9), (3,))
     if not check:
         return w, None
-    errors, dets = zip(*summaries) if summaries else ((0.0,), (1.0,))
+    errors, dets = zip(*summaries, strict=True) if summaries else ((0.0,), (1.0,))
     return w, (np.max(errors), np.min(dets))
 
 

@@ -27,7 +27,7 @@ def map_blocks(kernel, items, widths, block=BLOCK):
     (array([0., 1., 2., 3., 4.]), array([ 2.,  6., 10., 14., 18.]))
     """
     n, k = items.shape
-    bounds = np.cumsum((0,) + tuple(widths))
+    bounds = np.cumsum((0, *tuple(widths)))
     results = [np.empty((n, width)) for width in widths]
     size = max(1, min(block, n))
     rows_in, rows_out = np.empty((k, size)), np.empty((bounds[-1], size))
@@ -36,6 +36,6 @@ def map_blocks(kernel, items, widths, block=BLOCK):
         block_in, block_out = rows_in[:, : stop - start], rows_out[:, : stop - start]
         np.copyto(block_in, items[start:stop].T)
         kernel(block_in, block_out)
-        for result, first, last in zip(results, bounds[:-1], bounds[1:]):
+        for result, first, last in zip(results, bounds[:-1], bounds[1:], strict=True):
             np.copyto(result[start:stop], block_out[first:last].T)
     return results

@@ -36,7 +36,7 @@ def vee(W):
     >>> vee(skew(1.0, 2.0, 3.0))
     (1.0, 2.0, 3.0)
     """
-    w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
+    _, w12, w13, w21, _, w23, w31, w32, _ = W  # the diagonal is not used
     return (w32 - w23) / 2, (w13 - w31) / 2, (w21 - w12) / 2
 
 

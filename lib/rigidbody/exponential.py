@@ -59,7 +59,7 @@ def exp3(w):
             raise norm_overflows("w")
         return matrix(_one.exp3(x, y, z))
     require_finite(w, "w")
-    return _batch.exp3(w.reshape(-1, 3)).reshape(w.shape + (3,))
+    return _batch.exp3(w.reshape(-1, 3)).reshape((*w.shape, 3))
 
 
 def rot(axis, theta):
@@ -152,7 +152,7 @@ def _unit_axes(axis, name="axis"):
 
 
 def axis_angle(w):
-    r"""Split exponential coordinates :math:`w = \hat\omega\theta` into :math:`(\hat\omega, \theta)` with :math:`\theta \ge 0` (:eq:`eq-exp-coordinates`).
+    r"""Split exponential coordinates :math:`w = \hat\omega\theta` into the axis and angle, :math:`\theta \ge 0` (:eq:`eq-exp-coordinates`).
 
     Convention for :math:`\theta = 0`: the axis is undefined, and this returns
     :math:`\hat\omega = (1, 0, 0)`, so that ``rot(*axis_angle(w))`` always reproduces ``exp3(w)``.

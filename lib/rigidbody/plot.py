@@ -8,7 +8,7 @@ import re
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ._validate import as_matrices, as_vectors
+from ._validate import as_matrices, as_vectors, require_finite
 from .exponential import _unit_axes, exp3
 
 AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
@@ -43,16 +43,21 @@ def draw_vector(ax, v, origin=(0.0, 0.0, 0.0), color="black", label=None, **styl
     >>> arrow = draw_vector(ax, [1, 0, 0], label="v")
     >>> plt.close("all")
     """
-    v = as_vectors(v, "v")
-    origin = as_vectors(origin, "origin")
+    v = _finite(as_vectors(v, "v"), "v")
+    origin = _finite(as_vectors(origin, "origin"), "origin")
     arrow = ax.quiver(*origin, *v, color=color, arrow_length_ratio=0.12, **style)
     if label:
         ax.text(*(origin + 1.08 * v), label, color=color)
     return arrow
 
 
-def draw_frame(ax, R=np.eye(3), p=(0.0, 0.0, 0.0), name="s", length=1.0, colors=AXIS_COLORS, **style):
-    """Draw the frame {name} with orientation R (columns are its axes) and origin p.
+def _finite(array, name):
+    require_finite(array, name)
+    return array
+
+
+def draw_frame(ax, R=None, p=(0.0, 0.0, 0.0), name="s", length=1.0, colors=AXIS_COLORS, **style):
+    """Draw the frame {name} with orientation R (columns are its axes; the identity if None) and origin p.
 
     Axes are labelled x̂_name, ŷ_name, ẑ_name and coloured red, green, blue.
 
@@ -62,8 +67,8 @@ def draw_frame(ax, R=np.eye(3), p=(0.0, 0.0, 0.0), name="s", length=1.0, colors=
     3
     >>> plt.close("all")
     """
-    R = as_matrices(R, "R")
-    p = as_vectors(p, "p")
+    R = np.eye(3) if R is None else _finite(as_matrices(R, "R"), "R")
+    p = _finite(as_vectors(p, "p"), "p")
     labels = (rf"$\hat{{x}}_{{{name}}}$", rf"$\hat{{y}}_{{{name}}}$", rf"$\hat{{z}}_{{{name}}}$")
     return [
         draw_vector(ax, length * R[:, i], origin=p, color=colors[i], label=labels[i], **style)
@@ -81,7 +86,7 @@ def rotation_path(axis, p0, theta_max=2 * np.pi, n_points=120):
            [-1.,  0.,  0.]])
     """
     omega_hat = _unit_axes(axis)
-    p0 = as_vectors(p0, "p0")
+    p0 = _finite(as_vectors(p0, "p0"), "p0")
     thetas = np.linspace(0.0, theta_max, n_points)
     return exp3(omega_hat * thetas[:, None]) @ p0
 

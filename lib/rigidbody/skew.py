@@ -4,7 +4,15 @@ import numpy as np
 
 from . import _batch, _one
 from ._validate import (
-    as_matrices, as_vectors, components, entries, matrix, not_skew, require_finite, require_finite_entries, worst_item,
+    as_matrices,
+    as_vectors,
+    components,
+    entries,
+    matrix,
+    not_skew,
+    require_finite,
+    require_finite_entries,
+    worst_item,
 )
 
 #: How far from skew-symmetric a matrix may be before ``vee`` refuses it (absolute, per entry).
