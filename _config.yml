@@ -59,6 +59,9 @@ sphinx:
       - sphinxcontrib.bibtex
       - notebook_download
       - parallel_execution
+      - sphinx.ext.autodoc
+      - sphinx.ext.autosummary
+      - sphinx.ext.napoleon
     # Offline math: MathJax 3 from the built book. `make book` copies it into _mathjax/ (from the
     # django-static-mathjax package), which Sphinx copies to the root of the HTML; a relative
     # mathjax_path is taken relative to _static/, hence the "../".
@@ -72,3 +75,9 @@ sphinx:
     # one output box for all the text a cell prints (stdout and stderr merged in order)
     nb_merge_streams: true
     suppress_warnings: []
+    # The library page (library.md) is generated from the docstrings, written in the NumPy style
+    autosummary_generate: false
+    napoleon_google_docstring: false
+    napoleon_use_param: false  # parameter types as plain text (array_like, shape (..., 3)), not cross-references
+    napoleon_use_rtype: false
+    add_module_names: false

@@ -16,4 +16,5 @@ parts:
   - caption: Back matter
     chapters:
       - file: running-exercises
+      - file: library
       - file: bibliography

@@ -17,11 +17,9 @@ _repr.maxstring = _repr.maxother = 60
 _short = _repr.repr  # error messages quote the input, shortened
 
 
-def _as_float_array(x, name, expected):
-    try:
-        return np.asarray(x, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be {expected} of real numbers; got {_short(x)}") from exc
+def _not_real(x, name, expected):
+    """The ValueError for an input that numpy cannot read as real numbers."""
+    return ValueError(f"{name} must be {expected} of real numbers; got {_short(x)}")
 
 
 def as_vectors(x, name="w"):
@@ -37,7 +35,10 @@ def as_vectors(x, name="w"):
     ...
     ValueError: w must have shape (..., 3); got shape (2,)
     """
-    arr = _as_float_array(x, name, "an array of shape (..., 3)")
+    try:
+        arr = np.asarray(x, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise _not_real(x, name, "an array of shape (..., 3)") from exc
     if arr.ndim == 0 or arr.shape[-1] != 3:
         raise ValueError(f"{name} must have shape (..., 3); got shape {arr.shape}")
     return arr
@@ -49,7 +50,12 @@ def as_matrices(M, name="R", n=3):
     >>> as_matrices(np.eye(3)).shape
     (3, 3)
     """
-    arr = _as_float_array(M, name, f"an array of shape (..., {n}, {n})")
+    try:
+        arr = np.asarray(M, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise _not_real(M, name, f"an array of shape (..., {n}, {n})") from exc
+    if arr.shape == (n, n):  # one matrix: the common call
+        return arr
     if arr.ndim < 2 or arr.shape[-2:] != (n, n):
         raise ValueError(f"{name} must have shape (..., {n}, {n}); got shape {arr.shape}")
     return arr
@@ -61,7 +67,10 @@ def as_square_matrices(A, name="A"):
     >>> as_square_matrices([[0.0, 1.0], [-1.0, 0.0]]).shape
     (2, 2)
     """
-    arr = _as_float_array(A, name, "a square matrix")
+    try:
+        arr = np.asarray(A, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise _not_real(A, name, "a square matrix") from exc
     if arr.ndim < 2 or arr.shape[-1] != arr.shape[-2] or arr.shape[-1] == 0:
         raise ValueError(f"{name} must be square, of shape (..., n, n) with n >= 1; got shape {arr.shape}")
     require_finite(arr, name)
