@@ -1,106 +1,250 @@
-"""exp3 and log3 against scipy and modern_robotics, timed in one process on the same inputs,
-and their max error against the 50-digit mpmath reference (tests/rigidbody_reference.py)."""
+"""rigidbody against five peers: one-item calls, batches, and accuracy on the hard cases.
 
+Peers: scipy (``Rotation``), modern_robotics (the code of Lynch & Park's book), pytransform3d,
+transforms3d and spatialmath (``spatialmath.base``, its fast function layer), each called the
+cheapest way its API allows from the same inputs (a 3-vector, an axis and an angle, a 3x3
+matrix). Every ratio is measured in this one process, the calls of a row taking turns: each
+round times every call of the row once (``CALLS`` calls in a loop), and the best round counts.
+Accuracy is the max error against the 50-digit mpmath reference of tests/rigidbody_reference.py.
+"""
+
+import math
 import os
 import platform
 import time
+import warnings
 from importlib.metadata import version
 
 import modern_robotics as mr
 import numpy as np
-import scipy
-from rigidbody import exp3, log3
+import pytransform3d.batch_rotations as pb
+import pytransform3d.rotations as pr
+import spatialmath.base as smb
+import transforms3d.axangles as t3d
 from scipy.spatial.transform import Rotation
 
+import rigidbody as rb
 from tests.rigidbody_reference import exp_errors, hard_rotation_vectors, log_errors, random_rotation_vectors
 
-N = 10**6
-N_LOOP = 10**4
-REPEATS = 7
-REPEATS_FAST = 15  # exp3 and scipy's exp take ~60 ms each: more runs, for a steadier best time
-TARGET = 1.5
+PEERS = ("scipy", "modern_robotics", "pytransform3d", "transforms3d", "spatialmath")
+DISTRIBUTIONS = {"scipy": "scipy", "modern_robotics": "modern_robotics", "pytransform3d": "pytransform3d",
+                 "transforms3d": "transforms3d", "spatialmath": "spatialmath-python"}
+TARGET, GOAL = 1.0, 0.5  # ours/fastest peer on one item (issue 13)
+CALLS, ROUNDS = 2000, 25
+N_BATCH, BATCH_ROUNDS = 10**6, 9
 N_ACCURACY = 2000
 
 
-def best_times(functions, repeats=REPEATS):
-    """Best-of-``repeats`` wall time of each function, the runs interleaved so load hits all alike."""
-    best = {name: np.inf for name in functions}
-    for _ in range(repeats):
-        for name, function in functions.items():
+def interleaved_best(calls, n_calls=CALLS, rounds=ROUNDS):
+    """Best time per call (s) of each function, the functions taking turns round after round."""
+    best = dict.fromkeys(calls, math.inf)
+    for _ in range(rounds):
+        for name, call in calls.items():
             start = time.perf_counter()
-            function()
-            best[name] = min(best[name], time.perf_counter() - start)
+            for _ in range(n_calls):
+                call()
+            best[name] = min(best[name], (time.perf_counter() - start) / n_calls)
     return best
 
 
-def mr_exp_loop(w):
-    return [mr.MatrixExp3(mr.VecToso3(v)) for v in w]
+def one_item_rows():
+    """(our call, our function, {peer: its equivalent call}) on one item, the same inputs for all."""
+    rng = np.random.default_rng(13)
+    w = Rotation.random(rng=rng).as_rotvec()
+    axis, theta = w / np.linalg.norm(w), float(np.linalg.norm(w))
+    R, W = rb.exp3(w), rb.skew(w)
+    Rdot = rb.skew(rng.normal(size=3)) @ R
+    return [
+        ("exp3(w)", lambda: rb.exp3(w), {
+            "scipy": lambda: Rotation.from_rotvec(w).as_matrix(),
+            "modern_robotics": lambda: mr.MatrixExp3(mr.VecToso3(w)),
+            "pytransform3d": lambda: pr.matrix_from_compact_axis_angle(w),
+            "transforms3d": lambda: t3d.axangle2mat(w, math.sqrt(w @ w)),
+            "spatialmath": lambda: smb.trexp(w),
+        }),
+        ("log3(R)", lambda: rb.log3(R), {
+            "scipy": lambda: Rotation.from_matrix(R).as_rotvec(),
+            "modern_robotics": lambda: mr.so3ToVec(mr.MatrixLog3(R)),
+            "pytransform3d": lambda: pr.compact_axis_angle_from_matrix(R),
+            "transforms3d": lambda: _times(*t3d.mat2axangle(R)),
+            "spatialmath": lambda: smb.trlog(R, twist=True),
+        }),
+        ("rot(axis, theta)", lambda: rb.rot(axis, theta), {
+            "scipy": lambda: Rotation.from_rotvec(theta * axis).as_matrix(),
+            "modern_robotics": lambda: mr.MatrixExp3(mr.VecToso3(axis * theta)),
+            "pytransform3d": lambda: pr.matrix_from_axis_angle((*axis, theta)),
+            "transforms3d": lambda: t3d.axangle2mat(axis, theta),
+            "spatialmath": lambda: smb.angvec2r(theta, axis),
+        }),
+        ("skew(w)", lambda: rb.skew(w), {
+            "modern_robotics": lambda: mr.VecToso3(w),
+            "pytransform3d": lambda: pr.cross_product_matrix(w),
+            "spatialmath": lambda: smb.skew(w),
+        }),
+        ("vee(W)", lambda: rb.vee(W), {
+            "modern_robotics": lambda: mr.so3ToVec(W),
+            "spatialmath": lambda: smb.vex(W),
+        }),
+        ("is_rotation(R)", lambda: rb.is_rotation(R), {
+            "pytransform3d": lambda: pr.check_matrix(R),
+            "spatialmath": lambda: smb.isrot(R, check=True),
+        }),
+        ("axis_angle(w)", lambda: rb.axis_angle(w), {
+            "modern_robotics": lambda: mr.AxisAng3(w),
+            "pytransform3d": lambda: pr.axis_angle_from_compact_axis_angle(w),
+            "spatialmath": lambda: smb.unitvec_norm(w),
+        }),
+        ("spatial_angular_velocity(R, Rdot)", lambda: rb.spatial_angular_velocity(R, Rdot), {
+            "modern_robotics": lambda: mr.so3ToVec(Rdot @ mr.RotInv(R)),
+            "spatialmath": lambda: smb.vex(Rdot @ R.T),
+        }),
+        ("body_angular_velocity(R, Rdot)", lambda: rb.body_angular_velocity(R, Rdot), {
+            "modern_robotics": lambda: mr.so3ToVec(mr.RotInv(R) @ Rdot),
+            "spatialmath": lambda: smb.vex(R.T @ Rdot),
+        }),
+    ]
 
 
-def mr_log_loop(R):
-    return [mr.MatrixLog3(r) for r in R]
+def _times(axis, angle):
+    return axis * angle
+
+
+def print_table(title, rows, unit, scale):
+    """rows: (our call, our time, {peer: time}); prints times in ``unit`` and ours/fastest peer."""
+    print(f"\n{title}\n")
+    print(f"| call | rigidbody | {' | '.join(PEERS)} | fastest peer | ours/fastest |")
+    print(f"| --- | --- | {' | '.join('---' for _ in PEERS)} | --- | --- |")
+    ratios = []
+    for name, ours, theirs in rows:
+        fastest = min(theirs, key=theirs.get)
+        ratio = ours / theirs[fastest]
+        ratios.append((name, ratio))
+        cells = " | ".join(f"{theirs[p] * scale:.3g}" if p in theirs else "-" for p in PEERS)
+        print(f"| `{name}` | {ours * scale:.3g} | {cells} | {fastest} | {ratio:.2f} |")
+    print(f"({unit} per call, best of the rounds)")
+    return ratios
+
+
+def one_item():
+    rows = []
+    for name, ours, theirs in one_item_rows():
+        best = interleaved_best({"ours": ours, **theirs})
+        rows.append((name, best.pop("ours"), best))
+    return print_table(
+        f"One item (a 3-vector or a 3x3 matrix; best of {ROUNDS} rounds of {CALLS} calls, the calls of a row taking turns)",
+        rows, "microseconds", 1e6,
+    )
+
+
+def batch():
+    w = Rotation.random(N_BATCH, rng=np.random.default_rng(0)).as_rotvec()
+    R = rb.exp3(w)
+    rows = [
+        ("exp3(w)", lambda: rb.exp3(w), {
+            "scipy": lambda: Rotation.from_rotvec(w).as_matrix(),
+            "pytransform3d": lambda: pb.matrices_from_compact_axis_angles(w),
+        }),
+        ("log3(R)", lambda: rb.log3(R), {
+            "scipy": lambda: Rotation.from_matrix(R).as_rotvec(),
+            "pytransform3d": lambda: _compact(pb.axis_angles_from_matrices(R)),
+        }),
+        ("log3(R, check=False)", lambda: rb.log3(R, check=False), {
+            "scipy": lambda: Rotation.from_matrix(R).as_rotvec(),
+            "pytransform3d": lambda: _compact(pb.axis_angles_from_matrices(R)),
+        }),
+    ]
+    measured = []
+    for name, ours, theirs in rows:
+        best = interleaved_best({"ours": ours, **theirs}, n_calls=1, rounds=BATCH_ROUNDS)
+        measured.append((name, best.pop("ours"), best))
+    ratios = print_table(
+        f"Batch of {N_BATCH:,} (rotations uniform on SO(3), seed 0; best of {BATCH_ROUNDS} rounds, the calls taking turns;"
+        " modern_robotics, transforms3d and spatialmath take one item per call)",
+        measured, "milliseconds", 1e3,
+    )
+    loop_n = 10**4
+    loops = interleaved_best({
+        "exp3": lambda: rb.exp3(w[:loop_n]),
+        "modern_robotics exp": lambda: [mr.MatrixExp3(mr.VecToso3(v)) for v in w[:loop_n]],
+        "log3": lambda: rb.log3(R[:loop_n]),
+        "modern_robotics log": lambda: [mr.MatrixLog3(r) for r in R[:loop_n]],
+    }, n_calls=1, rounds=3)
+    print(f"\nAgainst a Python loop of modern_robotics over {loop_n:,} items: exp3 is"
+          f" {loops['modern_robotics exp'] / loops['exp3']:.0f}x and log3 {loops['modern_robotics log'] / loops['log3']:.0f}x faster")
+    return ratios
+
+
+def _compact(axis_angles):
+    return axis_angles[:, :3] * axis_angles[:, 3:]
+
+
+def _per_item(function):
+    """A batch function from a one-item one; an item that raises or returns NaN counts as an infinite error."""
+    def apply(items):
+        out = []
+        for item in items:
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    value = np.asarray(function(item), dtype=float)
+            except Exception:  # a peer's failure on a hard case is what is measured here
+                value = None
+            failed = np.full((3, 3) if np.ndim(item) == 1 else 3, np.inf)  # exp gives a matrix, log a vector
+            out.append(value if value is not None and np.isfinite(value).all() else failed)
+        return np.array(out)
+    return apply
+
+
+EXP_CALLS = {
+    "rigidbody (one item)": _per_item(rb.exp3),
+    "rigidbody (batch)": rb.exp3,
+    "scipy": lambda w: Rotation.from_rotvec(w).as_matrix(),
+    "modern_robotics": _per_item(lambda v: mr.MatrixExp3(mr.VecToso3(v))),
+    "pytransform3d": _per_item(pr.matrix_from_compact_axis_angle),
+    "transforms3d": _per_item(lambda v: t3d.axangle2mat(v, math.sqrt(v @ v))),
+    "spatialmath": _per_item(smb.trexp),
+}
+LOG_CALLS = {
+    "rigidbody (one item)": _per_item(rb.log3),
+    "rigidbody (batch)": rb.log3,
+    "scipy": lambda M: Rotation.from_matrix(M).as_rotvec(),
+    "modern_robotics": _per_item(lambda M: mr.so3ToVec(mr.MatrixLog3(M))),
+    "pytransform3d": _per_item(pr.compact_axis_angle_from_matrix),
+    "transforms3d": _per_item(lambda M: _times(*t3d.mat2axangle(M))),
+    "spatialmath": _per_item(lambda M: smb.trlog(M, twist=True)),
+}
+
+
+def accuracy():
+    hard = hard_rotation_vectors()
+    sample = np.concatenate([hard, random_rotation_vectors(N_ACCURACY, seed=1)])
+    theta = np.linalg.norm(hard, axis=1)
+    print(f"\nMax abs error against 50-digit mpmath on exactly rounded rotations ({len(hard)} hard cases:"
+          f" θ from 1e-300 to π, coordinate and near-coordinate axes; and {N_ACCURACY} random); inf = NaN or an exception\n")
+    print("| library | exp: hard cases | exp: random | log: hard cases | log: random | where log is worst (θ) |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for name in EXP_CALLS:
+        e = exp_errors(EXP_CALLS[name], sample)
+        g = log_errors(LOG_CALLS[name], sample)
+        worst = theta[np.argmax(g[: len(hard)])]
+        where = "π" if worst == np.pi else f"π - {np.pi - worst:.0e}" if worst > 3 else f"{worst:.0e}"
+        print(f"| {name} | {e[: len(hard)].max():.1e} | {e[len(hard):].max():.1e} | {g[: len(hard)].max():.1e}"
+              f" | {g[len(hard):].max():.1e} | {where} |")
 
 
 def main():
-    print(
-        f"numpy {np.__version__}, scipy {scipy.__version__}, modern_robotics {version('modern_robotics')},"
-        f" Python {platform.python_version()}, {os.cpu_count()} CPUs; wall time (perf_counter), best of"
-        f" {REPEATS_FAST} runs (exp) or {REPEATS} (log), the functions compared taking turns"
-    )
-    w = Rotation.random(N, rng=np.random.default_rng(0)).as_rotvec()
-    R = exp3(w)
-    print(f"inputs: {N:,} rotation vectors w of rotations uniform on SO(3) (seed 0), and R = exp3(w)")
-
-    t = best_times({"exp3": lambda: exp3(w), "scipy exp": lambda: Rotation.from_rotvec(w).as_matrix()}, REPEATS_FAST)
-    t |= best_times({
-        "log3": lambda: log3(R),
-        "log3 unchecked": lambda: log3(R, check=False),
-        "scipy log": lambda: Rotation.from_matrix(R).as_rotvec(),
-    })
-    rows = [
-        ("exp3(w)", "Rotation.from_rotvec(w).as_matrix()", t["exp3"], t["scipy exp"]),
-        ("log3(R)", "Rotation.from_matrix(R).as_rotvec()", t["log3"], t["scipy log"]),
-        ("log3(R, check=False)", "Rotation.from_matrix(R).as_rotvec()", t["log3 unchecked"], t["scipy log"]),
-    ]
-    print(f"\n{'ours':<22}{'ms':>8}   {'scipy':<37}{'ms':>8}   ours/scipy")
-    for ours, theirs, a, b in rows:
-        print(f"{ours:<22}{a * 1e3:8.1f}   {theirs:<37}{b * 1e3:8.1f}   {a / b:6.2f}")
-    for name, key in (("exp3", "scipy exp"), ("log3", "scipy log")):
-        ratio = t[name] / t[key]
-        print(f"target {name} within {TARGET}x of scipy: {'met' if ratio <= TARGET else 'NOT met'} ({ratio:.2f}x)")
-
-    scale = N // N_LOOP
-    w_small, R_small = w[:N_LOOP], R[:N_LOOP]
-    loops = best_times({"mr exp": lambda: mr_exp_loop(w_small), "mr log": lambda: mr_log_loop(R_small)}, repeats=3)
-    print(f"\nmodern_robotics, a Python loop over the first {N_LOOP:,} inputs (best of 3), time x{scale} for {N:,}:")
-    print(f"{'':<22}{'ms':>8}   {'modern_robotics':<37}{'ms':>8}   ours/modern_robotics")
-    for ours, theirs, a, b in (
-        ("exp3(w)", "MatrixExp3(VecToso3(w_i)) loop", t["exp3"], loops["mr exp"] * scale),
-        ("log3(R)", "MatrixLog3(R_i) loop", t["log3"], loops["mr log"] * scale),
-    ):
-        print(f"{ours:<22}{a * 1e3:8.1f}   {theirs:<37}{b * 1e3:8.1f}   {a / b:8.4f}")
-
-    hard = hard_rotation_vectors()
-    sample = np.concatenate([hard, random_rotation_vectors(N_ACCURACY, seed=1)])
-    print(
-        f"\nmax abs error against 50-digit mpmath on exactly rounded rotations "
-        f"({len(hard)} hard cases + {N_ACCURACY} random; bound 2e-15):"
-    )
-    errors = {
-        "exp3": exp_errors(exp3, sample),
-        "scipy from_rotvec.as_matrix": exp_errors(lambda v: Rotation.from_rotvec(v).as_matrix(), sample),
-        "modern_robotics MatrixExp3": exp_errors(lambda v: np.array(mr_exp_loop(v)), sample),
-        "log3": log_errors(log3, sample),
-        "scipy from_matrix.as_rotvec": log_errors(lambda M: Rotation.from_matrix(M).as_rotvec(), sample),
-        "modern_robotics MatrixLog3": log_errors(lambda M: np.array([_mr_log_vector(m) for m in M]), sample),
-    }
-    for name, e in errors.items():
-        print(f"  {name:<30} {e.max():.2e}   (hard cases {e[: len(hard)].max():.2e})")
-
-
-def _mr_log_vector(R):
-    W = mr.MatrixLog3(R)
-    return np.array([W[2, 1], W[0, 2], W[1, 0]])
+    versions = ", ".join(f"{p} {version(DISTRIBUTIONS[p])}" for p in PEERS)
+    print(f"numpy {np.__version__}, {versions}; Python {platform.python_version()}, {os.cpu_count()} CPUs,"
+          f" load average {os.getloadavg()[0]:.2f} at the start")
+    ratios = one_item()
+    batch_ratios = batch()
+    accuracy()
+    print(f"\nload average {os.getloadavg()[0]:.2f} at the end")
+    print(f"\nOne item, target ours/fastest peer <= {TARGET} (goal {GOAL}):")
+    for name, ratio in ratios:
+        verdict = "goal met" if ratio <= GOAL else "met" if ratio <= TARGET else "NOT met"
+        print(f"  {name:36s} {ratio:5.2f}  {verdict}")
+    print("Batch, ours/fastest peer: " + ", ".join(f"{name} {ratio:.2f}" for name, ratio in batch_ratios))
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ path (each item alone) and the batch path (all items in one call), to the same b
 import mpmath as mp
 import numpy as np
 import pytest
+
 from rigidbody import exp3, log3
 from rigidbody_reference import (
     DIGITS,

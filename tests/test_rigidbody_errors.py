@@ -4,6 +4,7 @@ import re
 
 import numpy as np
 import pytest
+
 from rigidbody import (
     axis_angle,
     body_angular_velocity,

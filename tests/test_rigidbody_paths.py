@@ -12,10 +12,11 @@ import math
 
 import numpy as np
 import pytest
-import rigidbody as rb
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+
+import rigidbody as rb
 from rigidbody_reference import (
     HARD_ANGLES,
     HARD_AXES,

@@ -1,18 +1,21 @@
-"""rigidbody against two public implementations: scipy.spatial.transform.Rotation and
-modern_robotics (the code of Lynch & Park's book), on random and hard inputs. The last tests
-pin down where modern_robotics is wrong, and why."""
+"""rigidbody against five public implementations, on random and hard inputs: scipy.spatial.transform.Rotation,
+modern_robotics (the code of Lynch & Park's book), pytransform3d, transforms3d and spatialmath
+(spatialmath.base). Where a peer is right, rigidbody agrees with it; the tests after that pin
+down where the peers are wrong, and why. bench/bench_rigidbody.py measures them all."""
+
+import math
+import warnings
 
 import modern_robotics as mr
 import numpy as np
 import pytest
-from rigidbody import exp3, log3, vee
-from rigidbody_reference import (
-    exactly_rounded_rotations,
-    hard_rotation_vectors,
-    random_rotation_vectors,
-    rotation_vector_distance,
-)
+import pytransform3d.rotations as pr
+import spatialmath.base as smb
+import transforms3d.axangles as t3d
 from scipy.spatial.transform import Rotation
+
+from rigidbody import exp3, log3, vee
+from rigidbody_reference import exactly_rounded_rotations, hard_rotation_vectors, random_rotation_vectors, rotation_vector_distance
 
 RANDOM = random_rotation_vectors(10_000, seed=11)
 HARD = hard_rotation_vectors()
@@ -100,3 +103,74 @@ def test_modern_robotics_ignores_small_rotations():
     R = exactly_rounded_rotations((1e-8 * AXIS)[None])[0]
     assert np.array_equal(mr_log(R), np.zeros(3))
     assert np.allclose(log3(R), 1e-8 * AXIS, rtol=1e-8, atol=0)
+
+
+# --- pytransform3d, transforms3d and spatialmath --------------------------------------------
+
+def t3d_exp(w):
+    return t3d.axangle2mat(w, math.sqrt(w @ w))
+
+
+def t3d_log(R):
+    axis, angle = t3d.mat2axangle(R)
+    return axis * angle
+
+
+PEER_EXP = {"pytransform3d": pr.matrix_from_compact_axis_angle, "transforms3d": t3d_exp, "spatialmath": smb.trexp}
+PEER_LOG = {"pytransform3d": pr.compact_axis_angle_from_matrix, "transforms3d": t3d_log,
+            "spatialmath": lambda R: smb.trlog(R, twist=True)}
+MIDDLE = RANDOM[(np.linalg.norm(RANDOM, axis=1) > 0.1) & (np.linalg.norm(RANDOM, axis=1) < np.pi - 0.1)][:500]
+
+
+@pytest.mark.parametrize("peer", PEER_EXP)
+def test_exp3_agrees_with_each_peer_on_random_rotations(peer):
+    assert np.abs(exp3(RANDOM[:500]) - np.array([PEER_EXP[peer](w) for w in RANDOM[:500]])).max() < 2e-15
+
+
+@pytest.mark.parametrize("peer", PEER_LOG)
+def test_log3_agrees_with_each_peer_in_the_middle_of_the_range(peer):
+    R = exp3(MIDDLE)
+    assert np.abs(log3(R) - np.array([PEER_LOG[peer](r) for r in R])).max() < 1e-11
+
+
+def worst_log_error_near_pi(log):
+    w = HARD[np.linalg.norm(HARD, axis=1) >= np.pi - 1e-4]
+    R = exactly_rounded_rotations(w)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return rotation_vector_distance(np.array([log(r) for r in R]), w).max()
+
+
+def test_spatialmath_log_loses_digits_near_pi():
+    """trlog takes θ = arccos((tr R - 1)/2), as modern_robotics does, and loses the digits that
+    arccos loses near π (see test_modern_robotics_log_loses_digits_near_pi); log3 does not."""
+    assert worst_log_error_near_pi(PEER_LOG["spatialmath"]) > 1e-5
+    assert worst_log_error_near_pi(log3) < 2e-15
+
+
+def test_pytransform3d_log_loses_digits_near_pi():
+    """compact_axis_angle_from_matrix also starts from the arccos of the trace; near π it
+    recovers the axis from the symmetric part but keeps the angle's error (~1e-6 at π - 1e-6)."""
+    assert worst_log_error_near_pi(PEER_LOG["pytransform3d"]) > 1e-9
+    assert worst_log_error_near_pi(log3) < 2e-15
+
+
+def test_transforms3d_exp_of_zero_is_nan():
+    """axangle2mat normalises the axis it is given, so the rotation vector 0 (axis 0/0) gives NaN."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        assert np.isnan(t3d_exp(np.zeros(3))).all()
+    assert np.array_equal(exp3(np.zeros(3)), np.eye(3))
+
+
+def test_transforms3d_log_loses_small_rotations_about_an_axis_near_a_coordinate_axis():
+    """mat2axangle takes as the axis an eigenvector of R whose eigenvalue is within 1e-5 of 1.
+    Below θ = 1e-5 all three eigenvalues (1 and cos θ ± i sin θ) are, and for an axis within
+    1e-8 of x̂ it takes another one: the answer is off by the whole angle (a 100% error)."""
+    axis = np.array([1.0, 1e-8, 0.0]) / np.hypot(1.0, 1e-8)
+    w = np.array([1e-6, 1e-8, 1e-12])[:, None] * axis
+    R = exactly_rounded_rotations(w)
+    for r, v in zip(R, w, strict=True):
+        theta = np.linalg.norm(v)
+        assert np.abs(t3d_log(r) - v).max() > 0.9 * theta
+        assert np.abs(log3(r) - v).max() < 2e-16 * theta

@@ -4,6 +4,7 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
+
 from rigidbody import exp3, is_rotation, log3, skew, vee
 from rigidbody_reference import HARD_ANGLES, HARD_AXES, rotation_vector_distance
 

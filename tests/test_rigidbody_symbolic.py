@@ -4,6 +4,7 @@
 import numpy as np
 import pytest
 import sympy as sp
+
 from rigidbody import exp3, skew, sym, vee
 from rigidbody.checks import check_equation, check_numeric, check_property
 from rigidbody_reference import hard_rotation_vectors

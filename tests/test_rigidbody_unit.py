@@ -6,6 +6,7 @@ import itertools
 import numpy as np
 import pytest
 import scipy.linalg
+
 from rigidbody import (
     axis_angle,
     body_angular_velocity,
