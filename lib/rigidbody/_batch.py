@@ -278,11 +278,11 @@ def _log3_block(r, w, check):
 
 # --- angular velocity (eq-omega-s, eq-omega-b) -------------------------------------------------
 
-def times_transpose(A, B):
-    """A B^T for each pair of matrices (..., 3, 3)."""
-    return A @ np.swapaxes(B, -1, -2)
+def spatial_velocity_matrix(R, Rdot):
+    """[ω_s] = Ṙ R^T for each pair (..., 3, 3) (eq-omega-s)."""
+    return Rdot @ np.swapaxes(R, -1, -2)
 
 
-def transpose_times(A, B):
-    """A^T B for each pair of matrices (..., 3, 3)."""
-    return np.swapaxes(A, -1, -2) @ B
+def body_velocity_matrix(R, Rdot):
+    """[ω_b] = R^T Ṙ for each pair (..., 3, 3) (eq-omega-b)."""
+    return np.swapaxes(R, -1, -2) @ Rdot

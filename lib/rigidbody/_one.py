@@ -43,12 +43,17 @@ def vee(W):
 def is_skew(W, tol):
     """True when every entry of (W + W^T)/2 is within ``tol`` of zero (False on a NaN).
 
-    >>> is_skew(skew(1.0, 2.0, 3.0), 0.0), is_skew(IDENTITY, 0.5)
-    (True, False)
+    The root-sum-square of the six distinct entries bounds their largest, so a W it accepts
+    (every skew-symmetric one) needs no more test; the others are tested entry by entry.
+
+    >>> is_skew(skew(1.0, 2.0, 3.0), 0.0), is_skew(IDENTITY, 0.5), is_skew((0.4, 0, 0, 0, 0.4, 0, 0, 0, 0.4), 0.5)
+    (True, False, True)
     """
     w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
-    return (abs(w11) <= tol and abs(w22) <= tol and abs(w33) <= tol
-            and abs(w12 + w21) <= 2 * tol and abs(w13 + w31) <= 2 * tol and abs(w23 + w32) <= 2 * tol)
+    s12, s13, s23 = (w12 + w21) / 2, (w13 + w31) / 2, (w23 + w32) / 2
+    return math.hypot(w11, w22, w33, s12, s13, s23) <= tol or (
+        abs(w11) <= tol and abs(w22) <= tol and abs(w33) <= tol and abs(s12) <= tol and abs(s13) <= tol and abs(s23) <= tol
+    )
 
 
 def skew_defect(W):
@@ -197,27 +202,27 @@ def log3(R):
 
 # --- angular velocity: [ω_s] = Ṙ R^T (eq-omega-s), [ω_b] = R^T Ṙ (eq-omega-b) -----------------
 
-def times_transpose(A, B):
-    """A B^T: entry (i, j) is row i of A dotted with row j of B.
+def spatial_velocity_matrix(R, Rdot):
+    """[ω_s] = Ṙ R^{-1} = Ṙ R^T (eq-omega-s): entry (i, j) is row i of Ṙ dotted with row j of R.
 
-    >>> times_transpose(skew(0.0, 0.0, 1.0), IDENTITY)
+    >>> spatial_velocity_matrix(IDENTITY, skew(0.0, 0.0, 1.0))
     (0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     """
-    a11, a12, a13, a21, a22, a23, a31, a32, a33 = A
-    b11, b12, b13, b21, b22, b23, b31, b32, b33 = B
-    return (a11 * b11 + a12 * b12 + a13 * b13, a11 * b21 + a12 * b22 + a13 * b23, a11 * b31 + a12 * b32 + a13 * b33,
-            a21 * b11 + a22 * b12 + a23 * b13, a21 * b21 + a22 * b22 + a23 * b23, a21 * b31 + a22 * b32 + a23 * b33,
-            a31 * b11 + a32 * b12 + a33 * b13, a31 * b21 + a32 * b22 + a33 * b23, a31 * b31 + a32 * b32 + a33 * b33)
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    a11, a12, a13, a21, a22, a23, a31, a32, a33 = Rdot
+    return (a11 * r11 + a12 * r12 + a13 * r13, a11 * r21 + a12 * r22 + a13 * r23, a11 * r31 + a12 * r32 + a13 * r33,
+            a21 * r11 + a22 * r12 + a23 * r13, a21 * r21 + a22 * r22 + a23 * r23, a21 * r31 + a22 * r32 + a23 * r33,
+            a31 * r11 + a32 * r12 + a33 * r13, a31 * r21 + a32 * r22 + a33 * r23, a31 * r31 + a32 * r32 + a33 * r33)
 
 
-def transpose_times(A, B):
-    """A^T B: entry (i, j) is column i of A dotted with column j of B.
+def body_velocity_matrix(R, Rdot):
+    """[ω_b] = R^{-1} Ṙ = R^T Ṙ (eq-omega-b): entry (i, j) is column i of R dotted with column j of Ṙ.
 
-    >>> transpose_times(IDENTITY, skew(0.0, 0.0, 1.0))
+    >>> body_velocity_matrix(IDENTITY, skew(0.0, 0.0, 1.0))
     (0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     """
-    a11, a12, a13, a21, a22, a23, a31, a32, a33 = A
-    b11, b12, b13, b21, b22, b23, b31, b32, b33 = B
-    return (a11 * b11 + a21 * b21 + a31 * b31, a11 * b12 + a21 * b22 + a31 * b32, a11 * b13 + a21 * b23 + a31 * b33,
-            a12 * b11 + a22 * b21 + a32 * b31, a12 * b12 + a22 * b22 + a32 * b32, a12 * b13 + a22 * b23 + a32 * b33,
-            a13 * b11 + a23 * b21 + a33 * b31, a13 * b12 + a23 * b22 + a33 * b32, a13 * b13 + a23 * b23 + a33 * b33)
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    a11, a12, a13, a21, a22, a23, a31, a32, a33 = Rdot
+    return (r11 * a11 + r21 * a21 + r31 * a31, r11 * a12 + r21 * a22 + r31 * a32, r11 * a13 + r21 * a23 + r31 * a33,
+            r12 * a11 + r22 * a21 + r32 * a31, r12 * a12 + r22 * a22 + r32 * a32, r12 * a13 + r22 * a23 + r32 * a33,
+            r13 * a11 + r23 * a21 + r33 * a31, r13 * a12 + r23 * a22 + r33 * a32, r13 * a13 + r23 * a23 + r33 * a33)

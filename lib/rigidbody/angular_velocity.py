@@ -38,7 +38,7 @@ def spatial_angular_velocity(R, Rdot):
 
     Notes
     -----
-    One pair of matrices takes the one-item path (``_one.times_transpose`` and ``_one.vee``,
+    One pair of matrices takes the one-item path (``_one.spatial_velocity_matrix`` and ``_one.vee``,
     Python floats); batches the vectorised one.
 
     Examples
@@ -48,7 +48,7 @@ def spatial_angular_velocity(R, Rdot):
     >>> spatial_angular_velocity(R, Rdot)
     array([0., 0., 2.])
     """
-    return _angular_velocity(R, Rdot, _one.times_transpose, _batch.times_transpose, "Rdot R^T", body=False)
+    return _angular_velocity(R, Rdot, _one.spatial_velocity_matrix, _batch.spatial_velocity_matrix, "Rdot R^T")
 
 
 def body_angular_velocity(R, Rdot):
@@ -73,7 +73,7 @@ def body_angular_velocity(R, Rdot):
 
     Notes
     -----
-    One pair of matrices takes the one-item path (``_one.transpose_times`` and ``_one.vee``,
+    One pair of matrices takes the one-item path (``_one.body_velocity_matrix`` and ``_one.vee``,
     Python floats); batches the vectorised one.
 
     Examples
@@ -83,21 +83,22 @@ def body_angular_velocity(R, Rdot):
     >>> body_angular_velocity(R, Rdot)
     array([1., 0., 0.])
     """
-    return _angular_velocity(R, Rdot, _one.transpose_times, _batch.transpose_times, "R^T Rdot", body=True)
+    return _angular_velocity(R, Rdot, _one.body_velocity_matrix, _batch.body_velocity_matrix, "R^T Rdot")
 
 
-def _angular_velocity(R, Rdot, one_product, batch_product, what, body):
-    """vee of the product of R and Rdot (Ṙ R^T, or R^T Ṙ with ``body``), both tested first."""
+def _angular_velocity(R, Rdot, one_item, batch, what):
+    """vee of the velocity matrix (Ṙ R^T or R^T Ṙ, computed by ``one_item`` or ``batch``), R and Ṙ tested first."""
     R, Rdot = as_matrices(R, "R"), as_matrices(Rdot, "Rdot")
     if R.ndim == 2 and Rdot.ndim == 2:
         r = _require_rotation(R, ROTATION_TOLERANCE)
         rdot = entries(Rdot)
-        W = one_product(r, rdot) if body else one_product(rdot, r)
-        if not _one.is_skew(W, TANGENT_TOLERANCE):  # the tolerance is at least this
-            require_finite_entries(rdot, "Rdot")
-            tol = TANGENT_TOLERANCE * max(1.0, *map(abs, rdot))
-            if not _one.is_skew(W, tol):
-                raise _not_tangent(what, not_skew("W", _one.skew_defect(W), tol))
+        W = one_item(r, rdot)
+        if _one.is_skew(W, TANGENT_TOLERANCE):  # within the smallest tolerance: no need to scale it
+            return np.array(_one.vee(W))
+        require_finite_entries(rdot, "Rdot")
+        tol = TANGENT_TOLERANCE * max(1.0, *map(abs, rdot))
+        if not _one.is_skew(W, tol):
+            raise _not_tangent(what, not_skew("W", _one.skew_defect(W), tol))
         return np.array(_one.vee(W))
     try:
         np.broadcast_shapes(R.shape, Rdot.shape)
@@ -107,7 +108,7 @@ def _angular_velocity(R, Rdot, one_product, batch_product, what, body):
         ) from None
     _require_rotation(R, ROTATION_TOLERANCE)
     require_finite(Rdot, "Rdot")
-    W = batch_product(R, Rdot) if body else batch_product(Rdot, R)
+    W = batch(R, Rdot)
     tol = TANGENT_TOLERANCE * max(1.0, float(np.max(np.abs(Rdot), initial=0.0)))
     defect = _batch.skew_defect(W)
     if defect.size and not defect.max() <= tol:

@@ -98,10 +98,10 @@ def vee(W, tol=SKEW_TOLERANCE):
     W = as_matrices(W, "W")
     if W.ndim == 2:
         w = entries(W)
-        if not _one.is_skew(w, tol):
-            require_finite_entries(w, "W")
-            raise not_skew("W", _one.skew_defect(w), tol)
-        return np.array(_one.vee(w))
+        if _one.is_skew(w, tol):
+            return np.array(_one.vee(w))
+        require_finite_entries(w, "W")
+        raise not_skew("W", _one.skew_defect(w), tol)
     require_finite(W, "W")
     defect = _batch.skew_defect(W)
     if defect.size and not defect.max() <= tol:
