@@ -160,6 +160,16 @@ def test_exp3_accepts_non_contiguous_input():
     assert np.array_equal(exp3(w.T.copy().T[::2]), exp3(w[::2]))
 
 
+@pytest.mark.parametrize("view", [lambda M: M.T.copy().T, lambda M: np.asfortranarray(M), lambda M: np.repeat(M, 2, axis=1)[:, ::2]])
+def test_one_matrix_as_a_strided_view_gives_the_same_results(view):
+    """The one-item path reads a C-contiguous matrix straight from its buffer; views go another way."""
+    R = exp3([0.3, -0.2, 0.9])
+    assert not view(R).flags.c_contiguous
+    assert np.array_equal(log3(view(R)), log3(R))
+    assert is_rotation(view(R)) and np.array_equal(vee(view(skew([1.0, 2.0, 3.0]))), [1.0, 2.0, 3.0])
+
+
+
 def test_rot_normalizes_and_broadcasts():
     axes = np.array([[0.0, 0.0, 2.0], [0.0, 0.0, 1e-200], [0.0, 0.0, 1e300]])
     assert np.allclose(rot(axes, np.pi / 2), np.broadcast_to(rot_z(np.pi / 2), (3, 3, 3)), atol=1e-15)

@@ -9,12 +9,14 @@ ValueError for the same bad input.
 
 import math
 import reprlib
+import struct
 
 import numpy as np
 
 _repr = reprlib.Repr()
 _repr.maxstring = _repr.maxother = 60
 _short = _repr.repr  # error messages quote the input, shortened
+_nine_floats = struct.Struct("9d").unpack  # the entries of a C-contiguous 3x3 float64 array
 
 
 def _not_real(x, name, expected):
@@ -113,10 +115,13 @@ def entries(R):
     (orthogonality, skew symmetry) fails on a NaN or infinite entry, and then
     :func:`require_finite_entries` says which it was.
 
-    >>> entries(np.arange(9.0).reshape(3, 3))
-    [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]
+    >>> entries(np.arange(9.0).reshape(3, 3)), entries(np.arange(9.0).reshape(3, 3).T)[:3]
+    ((0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0), (0.0, 3.0, 6.0))
     """
-    return R.ravel().tolist()
+    try:
+        return _nine_floats(R)  # read straight from the buffer: the common, C-contiguous case
+    except ValueError:  # a transposed or strided view
+        return tuple(R.ravel().tolist())
 
 
 def require_finite_entries(r, name):
