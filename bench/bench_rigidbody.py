@@ -109,18 +109,20 @@ def _times(axis, angle):
     return axis * angle
 
 
-def print_table(title, rows, unit, scale):
-    """rows: (our call, our time, {peer: time}); prints times in ``unit`` and ours/fastest peer."""
+def print_table(title, rows, unit, scale, versus_scipy=False):
+    """rows: (our call, our time, {peer: time}); prints times in ``unit`` and ours/fastest peer (and ours/scipy)."""
     print(f"\n{title}\n")
-    print(f"| call | rigidbody | {' | '.join(PEERS)} | fastest peer | ours/fastest |")
-    print(f"| --- | --- | {' | '.join('---' for _ in PEERS)} | --- | --- |")
+    extra = (" ours/scipy |", " --- |") if versus_scipy else ("", "")
+    print(f"| call | rigidbody | {' | '.join(PEERS)} | fastest peer | ours/fastest |{extra[0]}")
+    print(f"| --- | --- | {' | '.join('---' for _ in PEERS)} | --- | --- |{extra[1]}")
     ratios = []
     for name, ours, theirs in rows:
         fastest = min(theirs, key=theirs.get)
         ratio = ours / theirs[fastest]
         ratios.append((name, ratio))
         cells = " | ".join(f"{theirs[p] * scale:.3g}" if p in theirs else "-" for p in PEERS)
-        print(f"| `{name}` | {ours * scale:.3g} | {cells} | {fastest} | {ratio:.2f} |")
+        scipy_cell = f" {ours / theirs['scipy']:.2f} |" if versus_scipy else ""
+        print(f"| `{name}` | {ours * scale:.3g} | {cells} | {fastest} | {ratio:.2f} |{scipy_cell}")
     print(f"({unit} per call, best of the rounds)")
     return ratios
 
@@ -160,7 +162,7 @@ def batch():
     ratios = print_table(
         f"Batch of {N_BATCH:,} (rotations uniform on SO(3), seed 0; best of {BATCH_ROUNDS} rounds, the calls taking turns;"
         " modern_robotics, transforms3d and spatialmath take one item per call)",
-        measured, "milliseconds", 1e3,
+        measured, "milliseconds", 1e3, versus_scipy=True,
     )
     loop_n = 10**4
     loops = interleaved_best({
@@ -221,15 +223,24 @@ def accuracy():
     theta = np.linalg.norm(hard, axis=1)
     print(f"\nMax abs error against 50-digit mpmath on exactly rounded rotations ({len(hard)} hard cases:"
           f" θ from 1e-300 to π, coordinate and near-coordinate axes; and {N_ACCURACY} random); inf = NaN or an exception\n")
-    print("| library | exp: hard cases | exp: random | log: hard cases | log: random | where log is worst (θ) |")
+    print("| library | exp: hard cases | exp: random | log: hard cases | log: random | worst hard case (θ) |")
     print("| --- | --- | --- | --- | --- | --- |")
     for name in EXP_CALLS:
         e = exp_errors(EXP_CALLS[name], sample)
         g = log_errors(LOG_CALLS[name], sample)
-        worst = theta[np.argmax(g[: len(hard)])]
-        where = "π" if worst == np.pi else f"π - {np.pi - worst:.0e}" if worst > 3 else f"{worst:.0e}"
+        worst = [f"{what} at θ = {_angle(theta[np.argmax(errors[: len(hard)])])}"
+                 for what, errors in (("exp", e), ("log", g)) if errors[: len(hard)].max() > 1e-14]
         print(f"| {name} | {e[: len(hard)].max():.1e} | {e[len(hard):].max():.1e} | {g[: len(hard)].max():.1e}"
-              f" | {g[len(hard):].max():.1e} | {where} |")
+              f" | {g[len(hard):].max():.1e} | {', '.join(worst) or 'none: within rounding'} |")
+
+
+def _angle(theta):
+    """θ as the hard cases name it: near π as π - gap, else its value."""
+    if abs(theta - np.pi) < 1e-15:
+        return "π"
+    if theta == 0:
+        return "0"
+    return f"π - {np.pi - theta:.0e}" if theta > 3 else f"{theta:.0e}"
 
 
 def main():
