@@ -216,9 +216,9 @@ def axis_angle(w):
 # --- the logarithm (eq-log-theta, eq-log-atan2, eq-log-pi) -----------------------------------
 
 def log3(R, check):
-    """Exponential coordinates of each R (n, 3, 3) -> (n, 3), and, with ``check``, whether
-    every R passed the rotation test with ``tol``: the (max |R^T R - I|, min det R) over the
-    batch, computed in the same pass over each block (else None)."""
+    """Exponential coordinates of each R (n, 3, 3) -> (n, 3), and, with ``check``, the rotation
+    test of the whole batch: (max |R^T R - I|, min det R) over all items, computed in the same
+    pass over each block (else None)."""
     summaries = []  # (max |R^T R - I|, min det R) of each block
     with np.errstate(over="ignore", invalid="ignore"):  # entries far from [-1, 1] fail the check
         (w,) = map_blocks(lambda r, out: summaries.append(_log3_block(r, out, check)), R.reshape(-1, 9), (3,))
