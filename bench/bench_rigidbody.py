@@ -102,6 +102,14 @@ def one_item_rows():
             "modern_robotics": lambda: mr.so3ToVec(mr.RotInv(R) @ Rdot),
             "spatialmath": lambda: smb.vex(R.T @ Rdot),
         }),
+        # The peers' calls above check nothing; rigidbody's vee tests skew symmetry, and the
+        # angular velocities test R in SO(3) and Ṙ R^T skew. spatialmath can test the same:
+        ("vee(W), peers testing W", lambda: rb.vee(W), {
+            "spatialmath": lambda: smb.vex(W, check=True),
+        }),
+        ("spatial_angular_velocity, peers testing R, Ṙ", lambda: rb.spatial_angular_velocity(R, Rdot), {
+            "spatialmath": lambda: (smb.isrot(R, check=True), smb.vex(Rdot @ R.T, check=True))[1],
+        }),
     ]
 
 
