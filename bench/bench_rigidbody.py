@@ -31,7 +31,7 @@ DISTRIBUTIONS = {"scipy": "scipy", "modern_robotics": "modern_robotics", "pytran
                  "transforms3d": "transforms3d", "spatialmath": "spatialmath-python"}
 TARGET, GOAL = 1.0, 0.5  # ours/fastest peer on one item (issue 13)
 CALLS, ROUNDS = 2000, 25
-N_BATCH, BATCH_ROUNDS = 10**6, 9
+N_BATCH, BATCH_ROUNDS = 10**6, 15
 N_ACCURACY = 2000
 
 
