@@ -162,6 +162,7 @@ class Tie:
     decimals: int = None
     domain: dict = field(default_factory=dict)
     numeric_sides: int = 0
+    _numeric_cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     # -- reading the TeX
 
@@ -293,30 +294,95 @@ class Tie:
 
     def probe(self, expr, seed=0):
         """The value of ``expr`` at a random point that meets the assumptions (None if it cannot be had)."""
-        point = self.sample_point(expr, random.Random(seed))
+        point = self.sample_point(_atoms(expr), random.Random(seed))
         try:
             value = expr.xreplace(point).doit()
             return complex(sp.N(value, PROBE_DIGITS))
         except (TypeError, ValueError, ZeroDivisionError, AttributeError):
             return None
 
-    def sample_point(self, expr, rng):
-        """Random values for the free symbols and undefined functions of ``expr``; unit vectors get unit length."""
+    def sample_point(self, atoms, rng):
+        """Random values for symbols and undefined functions (``atoms``); unit vectors get unit length,
+        symbols with a domain a value inside it, functions of one variable a random cubic in it."""
         point = {}
         for w in self.unit:
-            direction = [rng.uniform(-1, 1) for _ in range(len(w))]
-            norm = sum(x * x for x in direction) ** 0.5
+            direction = [sp.Float(rng.uniform(-1, 1), PROBE_DIGITS) for _ in range(len(w))]
+            norm = sp.sqrt(sum(x * x for x in direction)).evalf(PROBE_DIGITS + 5)
             for s, x in zip(w, direction):
-                point[s] = sp.Float(x / norm, PROBE_DIGITS)
-        variable = self.time if self.time is not None else sp.Symbol("t")
-        for f in expr.atoms(sp.core.function.AppliedUndef):
-            arg = f.args[0] if len(f.args) == 1 else variable
-            point[f] = sum(sp.Float(rng.uniform(-1, 1), PROBE_DIGITS) * arg**k for k in range(4))
+                point[s] = (x / norm).evalf(PROBE_DIGITS + 5)
         for s, (low, high) in self.domain.items():
             point[s] = sp.Float(rng.uniform(float(low), float(high)), PROBE_DIGITS)
-        for s in expr.free_symbols:
+        variable = self.time if self.time is not None else sp.Symbol("t")
+        for f in sorted((a for a in atoms if isinstance(a, sp.core.function.AppliedUndef)), key=str):
+            arg = f.args[0] if len(f.args) == 1 else variable
+            point[f] = sum(sp.Float(rng.uniform(-1, 1), PROBE_DIGITS) * arg**k for k in range(4))
+        for s in sorted((a for a in atoms if isinstance(a, sp.Symbol)), key=str):
             point.setdefault(s, sp.Float(rng.uniform(0.3, 1.3), PROBE_DIGITS))
         return point
+
+    # -- a fast numeric screen, for the mutation test
+
+    def at_random_point(self, seed):
+        """This tie with every binding and derived value taken at one random point that meets the
+        assumptions, as 30-digit numbers (the time and series variables stay symbols), and the
+        values those remaining variables get afterwards."""
+        keep = {v for v in (self.time, self.series[0] if self.series else None) if v is not None}
+        values = [v for v in self.bind.values() if not isinstance(v, range)] + list(self.derived)
+        atoms = set()
+        for value in _flatten(values):
+            atoms |= _atoms(value.expr if isinstance(value, Fn) else value)
+        point = self.sample_point(atoms, random.Random(seed))
+        later = {k: point.pop(k) for k in keep if k in point}
+        for f in [f for f in point if isinstance(f, sp.core.function.AppliedUndef)]:
+            if any(k in f.free_symbols for k in keep):
+                continue
+            later[f] = point.pop(f)
+        numeric = Tie(self.label, [_at(d, point) for d in self.derived],
+                      {k: (v if isinstance(v, range) else _at(v, point)) for k, v in self.bind.items()},
+                      [], [], self.time, self.series, self.derived_series, self.dim, self.decimals, {})
+        return numeric, later
+
+    def differs(self, tex, seeds=(1, 2)):
+        """True if ``tex``, read with this tie's bindings, is not the derived values at some random
+        point (a numeric counterexample); False if it agrees at every point tried. Raises TieError
+        when the TeX cannot be read at all."""
+        try:
+            equation = parse_equation(tex)
+        except TexError as exc:
+            raise TieError(f"{self.label}: {exc}") from None
+        for seed in seeds:
+            numeric, later = self._numeric_cache.get(seed) or self._numeric_cache.setdefault(seed, self.at_random_point(seed))
+            for k, chain, index, derived in numeric.instances(equation):
+                for side in chain.sides:
+                    try:
+                        value, order = numeric.side_value(side, index)
+                    except (NotationError, TexError) as exc:
+                        raise TieError(f"{self.label}: {exc}") from None
+                    if numeric.numeric_difference(value, derived, order, later) is not None:
+                        return True
+        return False
+
+    def numeric_difference(self, value, derived, order, later):
+        a, b = _as_matrix(value), _as_matrix(derived)
+        if b.shape == (1, 1) and b[0, 0] == 0 and a.shape != (1, 1):
+            b = sp.zeros(*a.shape)
+        if a.shape == (1, 1) and a[0, 0] == 0 and b.shape != (1, 1):
+            a = sp.zeros(*b.shape)
+        if a.shape != b.shape:
+            return "shape"
+        tolerance = 0.5 * 10.0 ** (-self.decimals) + 1e-12 if self.decimals is not None else 1e-18
+        for x, y in zip(a, b):
+            residue = x - y
+            if order is not None:
+                residue = truncate(residue, self.series[0], order)
+            try:
+                number = complex(sp.N(_at(residue, later), PROBE_DIGITS))
+                scale = 1.0 + abs(complex(sp.N(_at(y, later), PROBE_DIGITS)))
+            except (TypeError, ValueError, ZeroDivisionError):
+                return "not a number"
+            if not abs(number) <= tolerance * (scale if self.decimals is None else 1.0):
+                return number
+        return None
 
     # -- the whole display
 
@@ -358,6 +424,35 @@ class Tie:
             what = "" if not assumptions else f" (reduced with {'; '.join(assumptions)})"
             lines.append(f"  entry {entry} of displayed - derived is {_short(residue)}, not 0{what}")
         return "\n".join(lines)
+
+
+def _atoms(expr):
+    """The symbols and undefined functions in a sympy value (nothing for plain numbers)."""
+    if not hasattr(expr, "free_symbols"):
+        return set()
+    return set(expr.free_symbols) | set(expr.atoms(sp.core.function.AppliedUndef))
+
+
+def _flatten(values):
+    for value in values:
+        if isinstance(value, (list, tuple)):
+            yield from _flatten(value)
+        else:
+            yield value
+
+
+def _at(value, point):
+    """``value`` (sympy, Fn or a list of them) with ``point`` substituted and evaluated to 30 digits."""
+    if isinstance(value, (list, tuple)):
+        return [_at(v, point) for v in value]
+    if isinstance(value, Fn):
+        return Fn(_at(value.expr, point), value.var)
+    if not hasattr(value, "xreplace"):
+        return value
+    replaced = value.xreplace(point)
+    if replaced.has(sp.Derivative):
+        replaced = replaced.doit()
+    return replaced.evalf(PROBE_DIGITS) if not isinstance(replaced, sp.MatrixBase) else replaced.evalf(PROBE_DIGITS)
 
 
 def _index_text(index):

@@ -1,0 +1,74 @@
+"""Every labelled display equation is tied to its check, or declared untied with a reason; the
+coverage is printed; and the TeX the chapters show now still ties to what their checks derived."""
+
+import pytest
+from tied_book import CHAPTERS, book, tied_equations
+
+from rigidbody.ties import TieError, display_equations, from_record
+
+#: The share of display equations that must be tied (the rest declared untied, with a reason).
+MIN_TIED = 0.85
+
+
+def coverage():
+    equations, records = book()
+    problems, tied, untied, numeric = [], 0, 0, 0
+    labels = {eq.label for eq in equations if eq.label}
+    for eq in equations:
+        found = records.get(eq.label, []) if eq.label else []
+        if eq.label is None:
+            problems.append(f"{eq.chapter}:{eq.line}: display equation without a label: {eq.tex[:60]!r}")
+        elif not found:
+            problems.append(f"{eq.chapter}:{eq.line}: {eq.label} is neither tied nor declared untied by any check")
+        elif any(r["status"] == "untied" for r in found):
+            untied += 1
+            if not all(r.get("reason", "").strip() for r in found if r["status"] == "untied"):
+                problems.append(f"{eq.label}: declared untied without a reason")
+        else:
+            tied += 1
+            numeric += any(r.get("numeric_sides") for r in found)
+    for label in sorted(set(records) - labels):
+        problems.append(f"a check ties or unties {label!r}, which no display equation carries")
+    return problems, tied, untied, len(equations), numeric
+
+
+def test_every_display_equation_is_tied_or_declared_untied(capsys):
+    problems, tied, untied, total, numeric = coverage()
+    with capsys.disabled():
+        print(f"\nequation ties: tied {tied} / untied {untied} / total {total} ({tied / max(total, 1):.0%} tied; "
+              f"{numeric} of the tied have a side settled numerically in a declared domain) in {len(CHAPTERS)} chapters")
+    assert total > 0, "no display equations found: the scanner or the chapters are broken"
+    assert not problems, "\n".join(problems)
+    assert tied / total >= MIN_TIED, f"only {tied} of {total} display equations are tied (at least {MIN_TIED:.0%} must be)"
+
+
+@pytest.mark.parametrize("label, tex, records", tied_equations(), ids=lambda v: v if isinstance(v, str) and v.startswith("eq-") else "")
+def test_the_displayed_tex_still_ties(label, tex, records):
+    """Where a chapter's TeX changed since the chapter ran (its code did not, so it was not run
+    again), the tie is made again from the record: the build's own extension does the same."""
+    for data in records:
+        if " ".join(data["tex"].split()) != " ".join(tex.split()):
+            from_record(data).check(tex)
+
+
+def test_a_record_ties_again_and_catches_a_flipped_sign():
+    label, tex, records = next(item for item in tied_equations() if item[0] == "eq-skew-square")
+    tie = from_record(records[0])
+    assert tie.check(tex) >= 2
+    with pytest.raises(TieError, match=r"eq-skew-square: the displayed equation is not what the check derived"):
+        tie.check(tex.replace("- I", "+ I"))
+
+
+@pytest.mark.parametrize(
+    "markdown, labels",
+    [
+        ("$$ a = b $$ (eq-one)\n", ["eq-one"]),
+        ("$$\na = b\n$$\n", [None]),
+        ("```{math}\n:label: eq-two\na = b\n```\n", ["eq-two"]),
+        ("```{prf:proof}\n:nonumber:\n$$ c = d $$ (eq-three)\n```\n", ["eq-three"]),
+        ("\\begin{equation}\nx\n\\end{equation}\n", [None]),
+        ("inline $x$ only\n", []),
+    ],
+)
+def test_the_scanner_finds_display_equations(markdown, labels):
+    assert [eq.label for eq in display_equations(markdown, "t.md")] == labels
