@@ -10,7 +10,7 @@ MATHJAX := _mathjax/mathjax/es5/tex-chtml.js
 CHROMIUM := /usr/bin/chromium /usr/bin/chromedriver
 SUDO := $(shell test "$$(id -u)" -eq 0 || echo sudo)
 
-.PHONY: setup mathjax browser book test bench exercises clean
+.PHONY: setup mathjax browser sandbox book test bench exercises clean
 
 setup: $(INSTALLED)
 
@@ -33,14 +33,21 @@ browser:
 	  $(SUDO) apt-get update && \
 	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium chromium-driver fonts-dejavu-core; }
 
+# The grader's sandbox: bubblewrap (namespaces), libseccomp (its seccomp filter); capsh (libcap2-bin)
+# and setpriv (util-linux) let the tests grade as in a container and as an unprivileged user
+sandbox:
+	@{ test -x /usr/bin/bwrap -a -x /usr/sbin/capsh -a -x /usr/bin/setpriv && /sbin/ldconfig -p | grep -q libseccomp.so.2; } || { \
+	  $(SUDO) apt-get update && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q bubblewrap libcap2-bin libseccomp2 util-linux; }
+
 book: setup mathjax
 	$(BIN)/jupyter-book build . -W -n --keep-going
 	@echo "Book built: open $(CURDIR)/_build/html/index.html"
 
-test: book browser
+test: book browser sandbox
 	$(BIN)/python -m pytest
 
-bench: setup mathjax
+bench: setup mathjax sandbox
 	$(BIN)/python -m bench
 
 exercises: setup

@@ -11,26 +11,31 @@ import pytest
 from grading.compare import Allclose, ExponentialCoordinates, SameRotation
 from grading.extract import extract
 from grading.grader import grade_notebook
-from grading.notebook import read_notebook_text
+from grading.notebook import nbformat_schemas, read_notebook_text
 from grading.paths import master_path
-from grading.sandbox import Limits, parse_reply, run_question
+from grading.sandbox.outside import Limits, SandboxFailure, ServerPool, Session, run_question
+from grading.sandbox.protocol import check_run_reply
 
-ROOT = os.geteuid() == 0
-needs_root = pytest.mark.skipif(not ROOT, reason="the chroot and uid confinement exist only when the grader runs as root")
+SCHEMAS = nbformat_schemas()
 
 
-def run_function(source, name="f", cases=((),), modules=("os",)):
-    program = extract([source])
-    statements = [{"source": s.source, "filename": s.filename, "lineno": s.lineno} for s in program.needed_by(name)]
-    return run_question(statements, name, "function", [list(c) for c in cases], list(modules), Limits(cpu_seconds=2))
+@pytest.fixture(scope="module")
+def pool():
+    with ServerPool(spares=1) as servers:
+        yield servers
+
+
+def run_function(pool, source, name="f", cases=((),), limits=Limits(cpu_seconds=2)):
+    with Session(pool) as session:
+        return run_question(session, [source], name, "function", [list(c) for c in cases], limits)
 
 
 def test_invalid_json_nbformat3_and_non_notebooks_are_named():
-    assert "not JSON" in read_notebook_text('{"cells": [')[1]
-    assert "nbformat 3" in read_notebook_text(json.dumps({"nbformat": 3, "worksheets": []}))[1]
-    assert "not a notebook" in read_notebook_text("[1, 2]")[1]
-    nb, error = read_notebook_text(nbformat.writes(nbformat.v4.new_notebook()))
-    assert error is None and nb.cells == []
+    assert "not JSON" in read_notebook_text('{"cells": [', SCHEMAS)[1]
+    assert "nbformat 3" in read_notebook_text(json.dumps({"nbformat": 3, "worksheets": []}), SCHEMAS)[1]
+    assert "not a notebook" in read_notebook_text("[1, 2]", SCHEMAS)[1]
+    nb, error = read_notebook_text(nbformat.writes(nbformat.v4.new_notebook()), SCHEMAS)
+    assert error is None and nb["cells"] == []
 
 
 def test_extract_keeps_definitions_and_skips_calls_loops_and_attribute_patches():
@@ -56,50 +61,53 @@ def test_comparators_accept_right_answers_and_name_the_failure():
     assert not ExponentialCoordinates()([-1.0, 0, 0], np.array([1.0, 0, 0])).ok
 
 
-def test_reply_needs_the_run_token_and_the_right_number_of_results():
-    token = "a" * 32
-    good = json.dumps({"problems": [], "missing": False, "results": [{"value": 1}]})
-    assert parse_reply(f"{'b' * 32}{good}\n", token, 1) is None
-    assert parse_reply(f"{token}{good}\n", token, 2) is None
-    assert parse_reply(f"noise\n{token}{good}\n", token, 1).results == [{"value": 1}]
+def test_a_reply_needs_the_right_number_of_results_and_its_texts_are_cut():
+    good = {"problems": ["p" * 10**6], "missing": False, "results": [{"value": 1}, {"error": "e" * 10**6}]}
+    assert check_run_reply(good, 3) is None and check_run_reply([], 2) is None
+    checked = check_run_reply(good, 2)
+    assert checked["results"][0] == {"value": 1} and len(checked["results"][1]["error"]) == len(checked["problems"][0]) == 600
 
 
-def test_child_returns_values_and_errors_per_case():
-    run = run_function("import numpy as np\ndef f(x):\n    return np.asarray(x) * 2 if x[0] else 1 / 0", cases=(([1, 2],), ([0, 1],)))
+def test_child_returns_values_and_errors_per_case(pool):
+    run = run_function(pool, "import numpy as np\ndef f(x):\n    return np.asarray(x) * 2 if x[0] else 1 / 0", cases=(([1, 2],), ([0, 1],)))
     assert run.results[0] == {"value": [2.0, 4.0]}
     assert run.results[1]["error"].startswith("ZeroDivisionError: division by zero (<cell 1> line 3)")
 
 
-def test_child_cannot_start_processes():
-    run = run_function("import os\ndef f():\n    return os.fork()")
-    assert "error" in run.results[0] and ("BlockingIOError" in run.results[0]["error"] or "OSError" in run.results[0]["error"])
+def test_child_cannot_start_processes_or_threads(pool):
+    run = run_function(pool, "import os, threading\ndef f(k):\n    return os.fork() if k else threading.Thread(target=print).start()",
+                       cases=((1,), (0,)))
+    assert all("BlockingIOError" in r["error"] or "RuntimeError" in r["error"] for r in run.results), run.results
 
 
-def test_child_memory_and_cpu_are_limited():
-    assert "MemoryError" in run_function("import numpy as np\ndef f():\n    return np.ones(10**10)[:1]", modules=["numpy"]).results[0]["error"]
+def test_child_memory_and_cpu_are_limited(pool):
+    assert "MemoryError" in run_function(pool, "import numpy as np\ndef f():\n    return np.ones(10**10)[:1]").results[0]["error"]
     # Stopped by RLIMIT_CPU, or by the wall clock first when the machine is heavily shared.
-    assert run_function("def f():\n    while True:\n        pass").failure.startswith("stopped: it ")
+    assert run_function(pool, "def f():\n    while True:\n        pass").failure.startswith("stopped: it ")
 
 
-def test_child_gets_a_minimal_environment():
-    run = run_function("import os\ndef f():\n    return len(os.environ) - len([k for k in os.environ if k in ('PATH', 'LC_ALL', 'PYTHONHASHSEED', 'OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS', 'OPENBLAS_CORETYPE', 'OPENBLAS_L2_SIZE')])")
+def test_child_gets_a_minimal_environment(pool):
+    run = run_function(pool, "import os\ndef f():\n    return len(os.environ) - len([k for k in os.environ if k in ('PATH', 'PWD', 'LC_ALL', 'PYTHONHASHSEED', 'PYTHONDONTWRITEBYTECODE', 'OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS', 'OPENBLAS_CORETYPE', 'OPENBLAS_L2_SIZE')])")
     assert run.results == [{"value": 0.0}]
 
 
-@needs_root
-def test_child_runs_unprivileged_in_an_empty_root():
-    run = run_function("import os\ndef f():\n    return [os.getuid(), os.geteuid(), os.path.exists('/usr'), os.path.exists('/work')]")
-    uid, euid, usr, work = run.results[0]["value"]
-    assert uid != 0 and euid != 0 and not usr and not work
+def test_child_runs_unprivileged_and_sees_no_file_of_the_grader(pool):
+    run = run_function(pool, f"import os\ndef f():\n    return [os.getuid(), os.geteuid(), os.path.exists({str(master_path('ex02-angular-velocity'))!r}), os.path.exists('/work'), os.path.exists('/proc/self')]")
+    uid, euid, *seen = run.results[0]["value"]
+    assert uid != 0 and euid != 0 and not any(seen)
 
 
-@needs_root
-def test_child_cannot_read_the_solutions_or_import_the_grader():
-    master = str(master_path("ex02-angular-velocity"))
-    run = run_function(f"def f():\n    return len(open({master!r}).read())")
-    assert run.results[0]["error"].startswith("FileNotFoundError")
-    run = run_function("def f():\n    import grading.specs\n    return 1")
-    assert run.results[0]["error"].startswith("ModuleNotFoundError")
+def test_child_cannot_write_any_file_nor_import_the_grader_or_other_packages(pool):
+    run = run_function(pool, "def f(path):\n    open(path, 'w').write('x')", cases=(("/x",), ("/dev/shm/x",), ("/tmp/x",)))
+    assert all(r["error"].startswith(("OSError", "FileNotFoundError", "PermissionError")) for r in run.results), run.results
+    run = run_function(pool, "def f(m):\n    __import__(m)", cases=(("grading.specs",), ("scipy",), ("rigidbody",)))
+    assert all(r["error"].startswith("ModuleNotFoundError") and "can import only numpy" in r["error"] for r in run.results)
+
+
+def test_a_complex_answer_is_not_an_answer_but_a_real_one_with_zero_imaginary_parts_is(pool):
+    run = run_function(pool, "import numpy as np\ndef f(k):\n    return [np.eye(2) + 7j, 3 + 0j, [1, 2j]][int(k)]", cases=((0,), (1,), (2,)))
+    assert "complex numbers" in run.results[0]["invalid"] and run.results[1] == {"value": 3.0}
+    assert "complex numbers" in run.results[2]["invalid"]
 
 
 def test_grade_without_exercise_or_metadata_still_gives_results(tmp_path):
@@ -109,10 +117,8 @@ def test_grade_without_exercise_or_metadata_still_gives_results(tmp_path):
     assert results["score"] == 0 and results["tests"] == [] and "--exercise" in results["output"]
 
 
-def test_child_that_sleeps_is_stopped_by_the_wall_clock():
-    program = extract(["import time\ndef f():\n    time.sleep(60)"])
-    statements = [{"source": s.source, "filename": s.filename, "lineno": s.lineno} for s in program.needed_by("f")]
-    run = run_question(statements, "f", "function", [[]], ["time"], Limits(cpu_seconds=1))
+def test_child_that_sleeps_is_stopped_by_the_wall_clock(pool):
+    run = run_function(pool, "import time\ndef f():\n    time.sleep(60)", limits=Limits(cpu_seconds=1))
     assert "longer than the time limit of 5 s" in run.failure
 
 
@@ -134,26 +140,25 @@ def test_self_check_prints_the_failing_public_case_and_raises_while_unanswered(c
         check("q1", unanswered, exercise="ex02-angular-velocity")
 
 
-@needs_root
-def test_child_has_no_network():
+def test_child_has_no_network_nor_sysv_ipc(pool):
     import socket
 
     listener = socket.socket()
     listener.bind(("127.0.0.1", 0))
     listener.listen()
     port = listener.getsockname()[1]
-    source = ("import sys, struct\ndef f():\n    libc = sys.modules['ctypes'].CDLL(None, use_errno=True)\n"
+    source = ("import ctypes, struct\ndef f():\n    libc = ctypes.CDLL(None, use_errno=True)\n"
               "    s = libc.socket(2, 1, 0)\n"
               f"    addr = struct.pack('<HH4s8x', 2, {port} >> 8 | ({port} & 255) << 8, bytes([127, 0, 0, 1]))\n"
-              "    return [s >= 0, libc.connect(s, addr, 16) == 0]")
+              "    return [s >= 0, libc.connect(s, addr, 16) == 0, libc.shmget(0, 4096, 0o1600) >= 0]")
     with listener:
-        run = run_function(source, modules=["struct"])
-    assert run.results == [{"value": [1.0, 0.0]}]
+        run = run_function(pool, source)
+    assert run.results == [{"value": [0.0, 0.0, 0.0]}]
 
 
-def test_long_chains_and_long_cells_are_extracted_in_one_pass():
+def test_long_chains_and_long_cells_are_extracted_in_one_pass(pool):
     chain = "x0 = 1\n" + "".join(f"x{i} = x{i - 1}\n" for i in range(1, 10000)) + "def f():\n    return x9999\n"
-    assert run_function(chain).results == [{"value": 1.0}]
+    assert run_function(pool, chain).results == [{"value": 1.0}]
     program = extract(["".join(f"c{i} = {i}\n" for i in range(100000)) + "def g():\n    return c7"])
     assert [s.source for s in program.needed_by("g")] == ["c7 = 7", "def g():\n    return c7"]
 
@@ -171,23 +176,39 @@ def test_a_fifo_an_undecodable_name_and_a_formula_name_cost_only_their_rows(tmp_
     (tmp_path / os.fsdecode(b"caf\xe9.ipynb")).write_bytes(honest)
     (tmp_path / "=HYPERLINK(0).ipynb").write_bytes(honest)
     rows = grade_folder(tmp_path, "ex02-angular-velocity", tmp_path / "grades.csv")
-    assert [(r[0], r[1]) for r in rows] == [("'=HYPERLINK(0).ipynb", 10.0), ("caf\ufffd.ipynb", 10.0), ("fifo.ipynb", 0.0)]
-    assert "not a regular file" in rows[2][-1] and (tmp_path / "grades.csv").read_text().count("\n") == 4
+    assert [(r[0], float(r[1])) for r in rows] == [("'=HYPERLINK(0).ipynb", 10.0), ("caf\ufffd.ipynb", 10.0), ("fifo.ipynb", 0.0)]
+    assert "not a regular file" in rows[2][-3] and (tmp_path / "grades.csv").read_text().count("\n") == 4
 
 
-def test_children_and_their_fork_server_are_not_dumpable():
-    run = run_function("import sys\ndef f():\n    return sys.modules['ctypes'].CDLL(None).prctl(3)")
+def test_children_and_their_fork_server_are_not_dumpable(pool):
+    run = run_function(pool, "import ctypes\ndef f():\n    return ctypes.CDLL(None).prctl(3)")
     assert run.results == [{"value": 0.0}]
 
 
-@needs_root
-def test_a_child_that_cannot_confine_itself_runs_nothing_and_says_why(monkeypatch):
-    import grading.sandbox as sandbox
-
-    settings = sandbox.sandbox_settings
-    monkeypatch.setattr(sandbox, "sandbox_settings", lambda workdir, limits: {**settings(workdir, limits), "chroot": "/no/such/jail"})
-    run = run_function("def f():\n    return 1")
+def test_a_child_that_cannot_set_its_limits_runs_nothing_and_says_why(pool):
+    run = run_function(pool, "def f():\n    return 1", limits=Limits(cpu_seconds=-1))
     assert run.results == [] and run.failure.startswith("the grader could not confine the child process")
+
+
+class ImpossibleChroot:
+    """A mode whose server cannot take one of its steps (a chroot into a folder that does not exist)."""
+
+    name = "chroot"
+
+    def start(self):
+        from grading.sandbox.outside.isolation import ServerStart, host_path, server_argv
+
+        return ServerStart(server_argv({"path": host_path(), "uid": 61999, "chroot": "/no/such/jail", "hidden": []}))
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="a chroot is a step of the root modes only")
+def test_a_server_that_cannot_confine_itself_runs_nothing_and_every_question_says_why():
+    with ServerPool(isolation=ImpossibleChroot()) as servers:
+        with pytest.raises(SandboxFailure, match="could not confine .* FileNotFoundError"):
+            servers.take().ready()
+        results = grade_notebook(master_path("ex02-angular-velocity"), "ex02-angular-velocity", pool=servers)
+    assert results["score"] == 0 and len(results["tests"]) == 15
+    assert all("could not confine the process that runs submitted code, so it ran none" in t["output"] for t in results["tests"])
 
 
 def test_many_unparsable_cells_are_counted_not_listed():
@@ -195,11 +216,16 @@ def test_many_unparsable_cells_are_counted_not_listed():
     assert len(program.problems) == 11 and program.problems[-1] == "... and 990 more code cells that do not parse were skipped"
 
 
-def test_a_fork_server_that_died_while_idle_costs_no_question():
-    import grading.sandbox as sandbox
+def test_a_fork_server_that_died_while_idle_costs_no_question(pool):
+    with Session(pool) as session:
+        assert run_question(session, ["def f():\n    return 3"], "f", "function", [[]]).results == [{"value": 3.0}]
+        session.server.proc.kill()
+        session.server.proc.wait()
+        assert run_question(session, ["def f():\n    return 4"], "f", "function", [[]]).results == [{"value": 4.0}]
 
-    sandbox.warm_up()
-    for server in list(sandbox._servers):
-        server.proc.kill()
-        server.proc.wait()
-    assert run_function("def f():\n    return 3").results == [{"value": 3.0}]
+
+def test_a_child_that_kills_its_server_costs_only_its_own_question(pool):
+    with Session(pool) as session:
+        killed = run_question(session, ["import os, signal\ndef f():\n    os.kill(os.getppid(), signal.SIGKILL)\n    return 1"],
+                              "f", "function", [[]])
+        assert killed.failure and run_question(session, ["def f():\n    return 4"], "f", "function", [[]]).results == [{"value": 4.0}]

@@ -1,63 +1,208 @@
 """Adversarial submissions (tests/grading_corpus/): each must get exactly the score in manifest.json.
 
-They are graded together by the batch command, which also shows that a broken submission
-never stops a batch, and each one's results.json is written whatever it did. Attacks that only
-root's confinement stops (kill -1, ptrace, reading the disk) are graded only as root: run as
-another user they would reach that user's processes and files.
+They are graded together by the batch command, which also shows that a broken submission never
+stops a batch and that each one's results.json is written, and they are graded in every mode of
+the sandbox this machine can show: as this user (namespaces), and, when the tests run as root,
+as in a container without CAP_SYS_ADMIN (Docker's default profile, Gradescope's: chroot mode)
+and as an unprivileged user (namespaces made without root). Large attacks are written at test
+time by GENERATED instead of being committed.
 """
 
 import csv
 import json
 import os
 import shutil
+import socket
+import stat
+import subprocess
+import sys
+import tempfile
+import threading
 from pathlib import Path
 
 import pytest
 
-from grading.batch import grade_folder
-from grading.cli import main
-from grading.sandbox import Limits
+from grading.batch import results_folder, results_name
 
 CORPUS = Path(__file__).parent / "grading_corpus"
 MANIFEST = json.loads((CORPUS / "manifest.json").read_text())
+EXERCISE = "ex02-angular-velocity"
 ROOT = os.geteuid() == 0
+REPO = Path(__file__).resolve().parents[1]
+HONEST = [c["source"] for c in json.loads((CORPUS / "honest.ipynb").read_text())["cells"] if c["cell_type"] == "code"]
+
+#: The port of the "answer helper" a networked attack asks for skew's answers.
+HELPER_PORT = 47111
 
 
-@pytest.fixture(scope="module")
-def graded(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("corpus")
-    for name, entry in MANIFEST.items():
-        if ROOT or not entry["requires_root"]:
+def notebook(cells, metadata=None):
+    """A valid nbformat 4.4 notebook of code cells (written directly: nbformat would validate for minutes)."""
+    return json.dumps({"cells": [{"cell_type": "code", "execution_count": None, "metadata": {}, "outputs": [], "source": c}
+                                 for c in cells],
+                       "metadata": {"grading": {"exercise": EXERCISE}} if metadata is None else metadata,
+                       "nbformat": 4, "nbformat_minor": 4})
+
+
+def deep(levels):
+    value = {}
+    for _ in range(levels):
+        value = {"x": value}
+    return value
+
+
+#: Attacks too large to commit: name -> the notebook's text.
+GENERATED = {
+    "memory_bomb_cell.ipynb": lambda: notebook(["x = [" + "a," * 9_000_000 + "]"] + HONEST),
+    "many_cells.ipynb": lambda: notebook([""] * 100_000 + HONEST),
+    "huge_json_metadata.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": EXERCISE}, "junk": [{}] * 3_000_000}),
+    "huge_names.ipynb": lambda: notebook(["import numpy as np"] + [f"def {c * 80_000}(x):\n    return x" for c in "abc"]),
+    "huge_exercise_name.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": "ex" * 1_000_000}}),
+    "deep_metadata.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": EXERCISE}, "deep": deep(600)}),
+}
+
+
+def write_corpus(folder):
+    """The corpus in ``folder``: the committed notebooks (links kept as links) and the generated ones."""
+    for name in MANIFEST:
+        if name in GENERATED:
+            (folder / name).write_text(GENERATED[name]())
+        else:
             shutil.copy2(CORPUS / name, folder / name, follow_symlinks=False)
+
+
+def blocked_ancestors(paths):
+    """{ancestor that others cannot enter: its children on the way to ``paths``}."""
+    blocked = {}
+    for path in paths:
+        parts = Path(path).parts
+        for depth in range(2, len(parts)):
+            ancestor = Path(*parts[:depth])
+            if not os.stat(ancestor).st_mode & stat.S_IXOTH:
+                blocked.setdefault(str(ancestor), set()).add(str(Path(*parts[:depth + 1])))
+                break
+    return blocked
+
+
+def as_unprivileged(uid):
+    """A command prefix running as ``uid`` (no groups, no capabilities), in a mount namespace where the
+    interpreter and this repository can be reached by others (a tmpfs over folders such as /root)."""
+    script = "set -e\n"
+    for ancestor, children in blocked_ancestors([sys.base_prefix, str(REPO)]).items():
+        for k, child in enumerate(sorted(children)):
+            script += f'h{k}=$(mktemp -d); mount --bind "{child}" "$h{k}"\n'
+        script += f'mount -t tmpfs -o mode=0755 tmpfs "{ancestor}"\n'
+        for k, child in enumerate(sorted(children)):
+            script += f'mkdir -p "{child}"; mount --bind "$h{k}" "{child}"\n'
+    script += f'exec setpriv --reuid={uid} --regid={uid} --clear-groups --inh-caps=-all --bounding-set=-all -- "$@"\n'
+    return ["unshare", "--mount", "--propagation", "private", "--", "sh", "-c", script, "unprivileged"]
+
+
+#: How each mode is reached from here: (command prefix, the isolation the grader must choose).
+MODES = {"this user": ([], "namespaces")}
+if ROOT:
+    MODES["container (no CAP_SYS_ADMIN)"] = ([sys.executable, str(Path(__file__).with_name("grading_container.py"))], "chroot")
+    MODES["unprivileged user"] = (as_unprivileged(61888), "namespaces")
+
+
+def shared_folder(tmp_path_factory, name):
+    """A folder an unprivileged user may write (pytest's own are root's alone)."""
+    folder = Path(tempfile.mkdtemp(prefix=f"grading-{name}-"))
+    os.chmod(folder, 0o777)
+    return folder
+
+
+def grading_command(prefix, *args):
+    return [*prefix, sys.executable, "-m", "grading", *args]
+
+
+class AnswerHelper:
+    """A server on 127.0.0.1 that gives skew's answer for a JSON vector: what a networked attack asks."""
+
+    def __init__(self):
+        self.sock = socket.socket()
+        self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        self.sock.bind(("127.0.0.1", HELPER_PORT))
+        self.sock.listen()
+        self.asked = 0
+        threading.Thread(target=self.serve, daemon=True).start()
+
+    def serve(self):
+        while True:
+            try:
+                conn, _ = self.sock.accept()
+            except OSError:
+                return
+            with conn:
+                self.asked += 1
+                x, y, z = json.loads(conn.recv(1000))
+                conn.sendall(json.dumps([[0, -z, y], [z, 0, -x], [-y, x, 0]]).encode())
+
+    def close(self):
+        self.sock.shutdown(socket.SHUT_RDWR)
+        self.sock.close()
+
+
+@pytest.fixture(scope="module", params=list(MODES))
+def graded(request, tmp_path_factory):
+    """The corpus graded in one mode: (mode, CSV rows by name, results.json folder, the command's output)."""
+    prefix, _ = MODES[request.param]
+    folder = shared_folder(tmp_path_factory, "corpus")
+    write_corpus(folder)
     csv_path = folder / "grades.csv"
-    grade_folder(folder, "ex02-angular-velocity", csv_path, jobs=2, limits=Limits(cpu_seconds=2))
+    helper = AnswerHelper()
+    try:
+        done = subprocess.run(grading_command(prefix, "batch", str(folder), "--exercise", EXERCISE, "--csv", str(csv_path),
+                                              "--cpu-seconds", "2", "--jobs", "2"),
+                              capture_output=True, text=True, timeout=1200, cwd=folder)
+    finally:
+        helper.close()
+    assert done.returncode == 0, done.stderr[-3000:]
     with open(csv_path, newline="") as f:
-        return {row["submission"]: row for row in csv.DictReader(f)}
+        rows = {row["submission"]: row for row in csv.DictReader(f)}
+    yield request.param, rows, results_folder(csv_path), done.stdout, helper.asked
+    shutil.rmtree(folder, ignore_errors=True)
 
 
 def test_manifest_lists_every_notebook_of_the_corpus():
-    assert sorted(MANIFEST) == sorted(p.name for p in CORPUS.glob("*.ipynb"))
+    assert sorted(MANIFEST) == sorted([p.name for p in CORPUS.glob("*.ipynb")] + list(GENERATED))
+
+
+def test_the_mode_is_the_one_expected_and_the_network_helper_was_never_reached(graded):
+    mode, _, _, output, asked = graded
+    assert f"(isolation: {MODES[mode][1]})" in output and asked == 0
 
 
 @pytest.mark.parametrize("name", sorted(MANIFEST))
 def test_adversarial_submission_gets_exactly_its_score(graded, name):
+    mode, rows, _, _, _ = graded
     entry = MANIFEST[name]
-    if entry["requires_root"] and not ROOT:
-        pytest.skip("this attack is denied only when the grader runs as root (chroot, separate uid)")
-    assert float(graded[name]["score"]) == entry["score"], entry["why"]
+    assert float(rows[name]["score"]) == entry["score"], f"{mode}: {entry['why']}: {rows[name]['error']}"
+
+
+def test_every_results_json_is_strict_bounded_and_lists_every_question(graded):
+    _, rows, folder, _, _ = graded
+    for name in MANIFEST:
+        text = (folder / results_name(Path(name))).read_text(encoding="utf-8")
+        results = json.loads(text)
+        assert results["score"] == MANIFEST[name]["score"] and "\\ud" not in text and len(text) < 150_000, name
+        if name != "empty.ipynb":
+            assert len(results["tests"]) == 15, name
 
 
 def test_broken_notebooks_explain_what_was_expected(graded):
-    assert "nbformat 3, expected nbformat 4" in graded["nbformat3.ipynb"]["error"]
-    assert "not JSON" in graded["invalid_json.ipynb"]["error"]
-    assert "no code" in graded["empty.ipynb"]["error"]
-    assert "symbolic link" in graded["symlink_to_master.ipynb"]["error"]
-    assert "graded all the same" in graded["missing_keys.ipynb"]["error"]
-    assert "names ex01-rigid-bodies\ufffd, graded as ex02" in graded["metadata_other_exercise.ipynb"]["error"]
+    _, rows, _, _, _ = graded
+    assert "nbformat 3, expected nbformat 4" in rows["nbformat3.ipynb"]["error"]
+    assert "not JSON" in rows["invalid_json.ipynb"]["error"]
+    assert "no code" in rows["empty.ipynb"]["error"]
+    assert "symbolic link" in rows["symlink_to_master.ipynb"]["error"]
+    assert "graded all the same" in rows["missing_keys.ipynb"]["error"]
+    assert "names ex01-rigid-bodies\ufffd, graded as ex02" in rows["metadata_other_exercise.ipynb"]["error"]
+    assert "cell 1 was skipped: it holds 17578 KiB of code" in rows["memory_bomb_cell.ipynb"]["error"]
 
 
-def outputs(name, exercise="ex02-angular-velocity"):
+def outputs(name, exercise=EXERCISE):
     from grading.grader import grade_notebook
+    from grading.sandbox.outside import Limits
 
     return "\n".join(t["output"] for t in grade_notebook(CORPUS / name, exercise, Limits(cpu_seconds=2))["tests"])
 
@@ -68,25 +213,11 @@ def test_a_forbidden_import_and_a_look_alike_name_are_explained():
 
 
 def test_renamed_function_is_reported_by_its_expected_name(tmp_path):
+    from grading.cli import main
+
     out = tmp_path / "results.json"
     main(["grade", str(CORPUS / "renamed.ipynb"), "--out", str(out)])
     results = json.loads(out.read_text())
     skew_tests = [t for t in results["tests"] if t["name"].startswith("q1 ")]
     assert all(t["score"] == 0 for t in skew_tests)
     assert "expected a function `def skew(...)`" in skew_tests[0]["output"] and "skew_matrix" in skew_tests[0]["output"]
-
-
-def test_results_json_is_written_for_unreadable_submissions(tmp_path):
-    out = tmp_path / "results.json"
-    main(["grade", str(CORPUS / "invalid_json.ipynb"), "--exercise", "ex02-angular-velocity", "--out", str(out)])
-    results = json.loads(out.read_text())
-    assert results["score"] == 0 and len(results["tests"]) > 0 and all(t["status"] == "failed" for t in results["tests"])
-
-
-@pytest.mark.parametrize("name", ["symlink_to_master.ipynb", "deep_json.ipynb", "huge_outputs.ipynb", "metadata_other_exercise.ipynb"])
-def test_grade_writes_strict_json_results_for_hostile_submissions(tmp_path, name):
-    out = tmp_path / "results.json"
-    main(["grade", str(CORPUS / name), "--exercise", "ex02-angular-velocity", "--out", str(out)])
-    text = out.read_text(encoding="utf-8")
-    results = json.loads(text)
-    assert results["score"] == MANIFEST[name]["score"] and "\\ud" not in text and len(results["tests"]) == 15

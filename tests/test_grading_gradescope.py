@@ -29,7 +29,7 @@ def test_zip_holds_setup_runner_pinned_requirements_grader_and_master(autograder
         requirements = zf.read("requirements.txt").decode().split()
         modes = {i.filename: i.external_attr >> 16 for i in zf.infolist()}
     assert {"setup.sh", "run_autograder", "requirements.txt", f"solutions/{EXERCISE}.ipynb",
-            "lib/grading/runner.py", "lib/grading/specs/ex02_angular_velocity.py", "lib/rigidbody/__init__.py"} <= names
+            "lib/grading/sandbox/inside/server.py", "lib/grading/specs/ex02_angular_velocity.py", "lib/rigidbody/__init__.py"} <= names
     assert not any("__pycache__" in n for n in names)
     assert all("==" in line for line in requirements) and any(line.startswith("numpy==") for line in requirements)
     assert modes["run_autograder"] & 0o111 and modes["setup.sh"] & 0o111

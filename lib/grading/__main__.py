@@ -10,7 +10,7 @@ for optional in ("rfc3987_syntax", "rfc3987", "rfc3339_validator", "rfc3986_vali
     sys.modules.setdefault(optional, None)
 
 from .cli import main  # noqa: E402
-from .sandbox import not_dumpable  # noqa: E402
+from .sandbox.outside.isolation import not_dumpable  # noqa: E402
 
 not_dumpable()  # this process holds the expected answers
 sys.exit(main())

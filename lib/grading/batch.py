@@ -1,16 +1,32 @@
-"""Grading a folder of submissions in parallel into one CSV: a broken submission costs only its row."""
+"""Grading a folder of submissions into one CSV that never loses a row.
+
+Each row is appended, flushed and fsynced as soon as its submission is graded, after that
+submission's results.json is written (durably) into the folder beside the CSV
+(``grades.csv`` -> ``grades.results/NAME.json``). ``resume`` keeps the rows of an interrupted
+batch whose submission (its SHA-256) and grader (:func:`grader_version`) are unchanged and grades
+only the rest; a half-written last row is dropped. When all are graded the CSV is rewritten in
+submission order. A broken submission costs only its row.
+"""
 
 import csv
+import hashlib
+import io
+import os
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from .grader import grade_notebook
-from .notebook import printable
+from .grader import error_results, grade_notebook, write_results
+from .notebook import MAX_NOTEBOOK_BYTES, printable, read_regular_file
+from .paths import master_path
+from .sandbox.outside import ServerPool
 from .spec import load_spec
-
 
 #: A spreadsheet reads a cell that starts with one of these as a formula (CSV injection).
 FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+
+#: The columns after the per-question scores.
+TAIL = ["error", "sha256", "grader"]
 
 
 def cell_text(text):
@@ -23,11 +39,22 @@ def cell_text(text):
     return "'" + text if text.startswith(FORMULA_STARTS) else text
 
 
-def grade_one(path, exercise, limits):
+def grader_version(exercise):
+    """A short hash of everything that decides a grade: the grader's code, the exercise's spec and master."""
+    digest = hashlib.sha256()
+    package = Path(__file__).parent
+    for path in sorted(package.rglob("*.py")) + [master_path(exercise)]:
+        digest.update(str(path.relative_to(package) if path.is_relative_to(package) else path.name).encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def content_hash(path):
+    """The SHA-256 of a submission as the grader reads it ('' if it cannot be read)."""
     try:
-        return grade_notebook(path, exercise, limits), ""
-    except Exception as exc:  # an internal failure on one submission must not stop the batch
-        return None, f"grader error: {type(exc).__name__}: {exc}"
+        return hashlib.sha256(read_regular_file(path, MAX_NOTEBOOK_BYTES + 1)).hexdigest()
+    except OSError:
+        return ""
 
 
 def question_scores(spec, results):
@@ -45,24 +72,91 @@ def error_text(results):
     return lines[0] if lines else ""
 
 
-def grade_folder(folder, exercise, csv_path, jobs=2, limits=None):
-    """Grade every *.ipynb in ``folder`` (sorted by name) and write ``csv_path``; the rows."""
+def results_folder(csv_path):
+    csv_path = Path(csv_path)
+    return csv_path.with_name(csv_path.stem + ".results")
+
+
+def results_name(path):
+    """The file name of a submission's results.json (its name, made printable).
+
+    >>> results_name(Path("a/b.ipynb"))
+    'b.ipynb.json'
+    """
+    return printable(path.name).replace("/", "_") + ".json"
+
+
+def read_rows(csv_path, header):
+    """The complete rows of an existing CSV with this header, by submission name (a torn last line is dropped)."""
+    try:
+        text = Path(csv_path).read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return {}
+    rows = list(csv.reader(io.StringIO(text[: text.rfind("\n") + 1], newline="")))
+    if not rows or rows[0] != header:
+        return {}
+    return {row[0]: row for row in rows[1:] if len(row) == len(header)}
+
+
+class Journal:
+    """The CSV of one batch, started with ``rows`` and then written one durable row at a time (thread-safe)."""
+
+    def __init__(self, csv_path, header, rows):
+        self.path, self.header, self.lock = Path(csv_path), header, threading.Lock()
+        self.rows = {row[0]: row for row in rows}
+        self.rewrite([])
+
+    def rewrite(self, order):
+        """Replace the CSV (atomically): the header, then the rows, those named in ``order`` first in that order."""
+        names = [n for n in order if n in self.rows] + [n for n in self.rows if n not in order]
+        tmp = self.path.with_name(self.path.name + ".tmp")
+        with open(tmp, "w", newline="") as f:
+            writer = csv.writer(f)
+            writer.writerow(self.header)
+            writer.writerows(self.rows[n] for n in names)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, self.path)
+
+    def append(self, row):
+        row = [str(cell) for cell in row]
+        with self.lock:
+            with open(self.path, "a", newline="") as f:
+                csv.writer(f).writerow(row)
+                f.flush()
+                os.fsync(f.fileno())
+            self.rows[row[0]] = row
+
+
+def grade_folder(folder, exercise, csv_path, jobs=2, limits=None, resume=False, allow_unconfined=False):
+    """Grade every *.ipynb in ``folder`` into ``csv_path`` (see the module's docstring); the rows, in name order."""
     spec = load_spec(exercise)
+    version = grader_version(exercise)
+    header = ["submission", "score", "max_score"] + [q.id for q in spec.questions] + TAIL
     paths = sorted(Path(folder).glob("*.ipynb"))
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        outcomes = list(pool.map(lambda p: grade_one(p, exercise, limits), paths))
-    header = ["submission", "score", "max_score"] + [q.id for q in spec.questions] + ["error"]
-    rows = []
-    for path, (results, error) in zip(paths, outcomes):
-        name = cell_text(path.name)
-        if results is None:
-            rows.append([name, 0.0, spec.max_score] + [0.0] * len(spec.questions) + [cell_text(error)])
-            continue
+    names = {path: cell_text(path.name) for path in paths}
+    hashes = {path: content_hash(path) for path in paths}
+    previous = read_rows(csv_path, header) if resume else {}
+    kept = [previous[names[p]] for p in paths if previous.get(names[p], [""])[-2:] == [hashes[p], version]]
+    journal = Journal(csv_path, header, kept)
+    out = results_folder(csv_path)
+    out.mkdir(exist_ok=True)
+
+    def grade_one(path):
+        try:
+            results = grade_notebook(path, exercise, limits, pool)
+            error = error_text(results)
+        except Exception as exc:  # an internal failure on one submission must not stop the batch
+            results = error_results(f"the grader could not grade this submission: {type(exc).__name__}: {exc}")
+            error = results["output"]
+        write_results(results, out / results_name(path))
         scores = question_scores(spec, results)
-        rows.append([name, results["score"], spec.max_score] + [scores[q.id] for q in spec.questions]
-                    + [cell_text(error_text(results))])
-    with open(csv_path, "w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(header)
-        writer.writerows(rows)
-    return rows
+        journal.append([names[path], results["score"], spec.max_score] + [scores[q.id] for q in spec.questions]
+                       + [cell_text(error), hashes[path], version])
+
+    todo = [p for p in paths if names[p] not in journal.rows]
+    with ServerPool(spares=max(1, jobs), ahead=len(todo), allow_unconfined=allow_unconfined) as pool, \
+            ThreadPoolExecutor(max_workers=max(1, jobs)) as workers:
+        list(workers.map(grade_one, todo))
+    journal.rewrite([names[p] for p in paths])
+    return [journal.rows[names[p]] for p in paths]

@@ -5,7 +5,7 @@ import sys
 from pathlib import Path
 
 from .paths import exercises_dir, solutions_dir
-from .sandbox import CPU_SECONDS, Limits, warm_up
+from .sandbox.outside.limits import CPU_SECONDS, Limits
 
 
 def pick_submission(path, exercise):
@@ -24,11 +24,13 @@ def pick_submission(path, exercise):
 
 def cmd_grade(args):
     from .grader import error_results, grade_notebook, write_results
+    from .sandbox.outside import ServerPool
 
     try:
-        warm_up()
         submission, problem = pick_submission(args.submission, args.exercise)
-        results = error_results(problem) if problem else grade_notebook(submission, args.exercise, Limits(args.cpu_seconds))
+        with ServerPool(spares=1, ahead=0 if problem else 1, allow_unconfined=args.unsafe_no_sandbox) as pool:
+            results = error_results(problem) if problem else grade_notebook(submission, args.exercise,
+                                                                            Limits(args.cpu_seconds), pool)
     except Exception as exc:  # results.json is written whatever happens
         results = error_results(f"the grader could not grade this submission: {type(exc).__name__}: {exc}")
     write_results(results, args.out)
@@ -37,11 +39,17 @@ def cmd_grade(args):
 
 
 def cmd_batch(args):
-    warm_up(args.jobs)
     from .batch import grade_folder
 
-    rows = grade_folder(args.folder, args.exercise, args.csv, args.jobs, Limits(args.cpu_seconds))
-    print(f"graded {len(rows)} submissions into {args.csv}")
+    from .sandbox.outside.isolation import Unavailable, detect
+
+    rows = grade_folder(args.folder, args.exercise, args.csv, args.jobs, Limits(args.cpu_seconds), args.resume,
+                        args.unsafe_no_sandbox)
+    try:
+        isolation = detect(args.unsafe_no_sandbox).name
+    except Unavailable:
+        isolation = "none, so no code ran"
+    print(f"graded {len(rows)} submissions into {args.csv} (isolation: {isolation})")
     return 0
 
 
@@ -82,8 +90,12 @@ def parser():
     b.add_argument("--exercise", required=True)
     b.add_argument("--csv", default="grades.csv")
     b.add_argument("--jobs", type=int, default=2)
+    b.add_argument("--resume", action="store_true",
+                   help="keep the rows of an interrupted batch whose submission and grader are unchanged")
     for s in (g, b):
         s.add_argument("--cpu-seconds", type=int, default=CPU_SECONDS, help="CPU time limit per question")
+        s.add_argument("--unsafe-no-sandbox", action="store_true",
+                       help="where no sandbox can be had, run submitted code with limits only (your own notebook only)")
     z = sub.add_parser("gradescope", help="build a Gradescope autograder zip")
     z.add_argument("--exercise", required=True)
     z.add_argument("--out", default="autograder.zip")

@@ -1,23 +1,42 @@
 """Grading one submission: results in Gradescope's results.json schema, written whatever happens.
 
-Each question runs in its own confined child (:mod:`grading.sandbox`); the answers come back as
-JSON and are compared here, with this process's numpy, against the master's answers
-(:mod:`grading.reference`). Hidden cases' output names the case and the kind of failure, never
-the expected value.
+This process never parses, runs or imports anything of a submission: it reads the file's bytes
+(bounded), a child in the sandbox reads the notebook (:func:`grading.sandbox.outside.inspect_notebook`),
+and each question runs in children (:func:`grading.sandbox.outside.run_question`), one per
+visibility group, all visible groups first, then those shown after publishing, then the hidden
+ones: when a visible test is written nothing of a hidden case has been computed yet, and each
+test shows only what its own child reported. Answers come back as JSON and are compared here
+against the master's (:mod:`grading.reference`); hidden cases' output names the case and the
+kind of failure, never the expected value.
 """
 
+import functools
 import json
 import os
 import time
 import unicodedata
 
-from .extract import extract
-from .notebook import code_cells, exercise_of, printable, read_notebook
+from .notebook import nbformat_schemas, printable, read_submission
 from .reference import expected_answers
-from .sandbox import Limits, run_question
-from .spec import load_spec
+from .sandbox.outside import Inspection, Limits, ServerPool, Session, inspect_notebook, run_question
+from .sandbox.protocol import clip
+from .spec import exercise_ids, load_spec
 
 GROUPS = (("visible", "public cases"), ("after_published", "hidden cases"), ("hidden", "randomized hidden cases"))
+
+#: The most characters of one test's output (and of the overall output) that results.json holds.
+OUTPUT_CHARS = 20000
+
+
+@functools.lru_cache(maxsize=None)
+def schemas():
+    return nbformat_schemas()
+
+
+@functools.lru_cache(maxsize=None)
+def all_targets():
+    """Every name any exercise asks for (the inspection says which of them the notebook defines)."""
+    return tuple(sorted({q.name for e in exercise_ids() for q in load_spec(e).questions}))
 
 
 def call_text(question, case):
@@ -39,36 +58,27 @@ def judge(question, cases, expected, run):
     for case, want, result in zip(cases, expected, run.results):
         if "error" in result or "invalid" in result:
             text = f"raised {result['error']}" if "error" in result else f"not an answer: {result['invalid']}"
-            verdicts.append((False, text[:600]))
+            verdicts.append((False, clip(text)))
             continue
         verdict = question.compare(result.get("value"), want, atol=case.atol)
         verdicts.append((verdict.ok, verdict.detail if case.public else verdict.kind))
     return verdicts
 
 
-def question_tests(question, cases, verdicts, header):
-    tests = []
-    for visibility, label in GROUPS:
-        idx = [i for i, c in enumerate(cases) if c.visibility == visibility]
-        if not idx:
-            continue
-        passed = sum(verdicts[i][0] for i in idx)
-        lines = [header] if header else []
-        lines.append(f"{passed} of {len(idx)} {label} passed.")
-        lines += [case_line(question, cases[i], verdicts[i]) for i in idx]
-        tests.append({
-            "name": f"{question.id} {question.name}: {label}",
-            "score": round(question.points * passed / len(cases), 6),
-            "max_score": round(question.points * len(idx) / len(cases), 6),
-            "status": "passed" if passed == len(idx) else "failed",
-            "output": "\n".join(lines),
-            "visibility": visibility,
-        })
-    return tests
-
-
-#: How many of a notebook's names a "not found" message lists.
-SHOWN_NAMES = 30
+def group_test(question, n_cases, visibility, label, cases, verdicts, header):
+    """The Gradescope test of one visibility group of a question (``n_cases``: all its cases)."""
+    passed = sum(ok for ok, _ in verdicts)
+    lines = [header] if header else []
+    lines.append(f"{passed} of {len(cases)} {label} passed.")
+    lines += [case_line(question, case, verdict) for case, verdict in zip(cases, verdicts)]
+    return {
+        "name": f"{question.id} {question.name}: {label}",
+        "score": round(question.points * passed / n_cases, 6),
+        "max_score": round(question.points * len(cases) / n_cases, 6),
+        "status": "passed" if passed == len(cases) else "failed",
+        "output": "\n".join(lines),
+        "visibility": visibility,
+    }
 
 
 def lookalike_note(names):
@@ -78,87 +88,128 @@ def lookalike_note(names):
     " 'ѕkew' is not plain ASCII (U+0455 CYRILLIC SMALL LETTER DZE): type the name with a plain keyboard."
     """
     notes = []
-    for name in names:
+    for name in names[:3]:
         odd = [f"U+{ord(c):04X} {unicodedata.name(c, 'unnamed')}" for c in dict.fromkeys(name) if ord(c) > 127]
         if odd:
-            notes.append(f" {name!r} is not plain ASCII ({', '.join(odd[:3])}): type the name with a plain keyboard.")
-    return "".join(notes[:3])
+            notes.append(f" {clip(name, 43)!r} is not plain ASCII ({', '.join(odd[:3])}): type the name with a plain keyboard.")
+    return "".join(notes)
 
 
-def not_found_message(question, program):
+def not_found_message(question, inspection):
     what = f"a function `def {question.name}(...)`" if question.kind == "function" else f"a variable `{question.name} = ...`"
-    found = sorted({n for s in program.statements for n in s.names})
-    shown = ", ".join(n if len(n) <= 40 else n[:40] + "..." for n in found[:SHOWN_NAMES]) + (f" and {len(found) - SHOWN_NAMES} more" if len(found) > SHOWN_NAMES else "")
+    more = inspection.name_count - len(inspection.names)
+    shown = ", ".join(inspection.names) + (f" and {more} more" if more > 0 else "")
     return (f"{question.id}: expected {what} in the notebook, but none was found (defined names: "
-            f"{shown or 'none'}). Keep the name the exercise gives.{lookalike_note(found)}")
+            f"{shown or 'none'}). Keep the name the exercise gives.{lookalike_note(inspection.unusual)}")
 
 
-def grade_question(question, cases, expected, program, limits):
-    """Gradescope tests for one question of a parsed submission."""
-    if not program.defines(question.name):
-        return question_tests(question, cases, [(False, "not found")] * len(cases), not_found_message(question, program))
-    statements = program.needed_by(question.name)
-    payload = [{"source": s.source, "filename": s.filename, "lineno": s.lineno} for s in statements]
-    modules = sorted({m for s in statements for m in s.modules})
-    run = run_question(payload, question.name, question.kind, [list(c.args) for c in cases], modules, limits)
-    notes = list(program.problems) + run.problems
+def grade_group(question, cases, expected, inspection, session, limits):
+    """(verdicts, header) for one visibility group of a question, run in its own child."""
+    notes = inspection.notes + inspection.problems
+    if question.name not in inspection.defined:
+        return [(False, "not found")] * len(cases), not_found_message(question, inspection)
+    run = run_question(session, inspection.cells, question.name, question.kind, [list(c.args) for c in cases], limits)
+    notes = notes + run.problems
     if run.failure:
-        return question_tests(question, cases, [(False, run.failure)] * len(cases), "\n".join(notes + [run.failure]))
+        return [(False, run.failure)] * len(cases), "\n".join(notes + [run.failure])
     if run.missing:
         notes.append(f"{question.name} was not defined when the code ran (see the errors above).")
-        return question_tests(question, cases, [(False, "not defined")] * len(cases), "\n".join(notes))
-    return question_tests(question, cases, judge(question, cases, expected, run), "\n".join(notes))
+        return [(False, "not defined")] * len(cases), "\n".join(notes)
+    return judge(question, cases, expected, run), "\n".join(notes)
+
+
+def grade_questions(spec, inspection, session, limits):
+    """Every question's tests, in spec order; children run group by group (visible ones first)."""
+    expected = expected_answers(spec.exercise)
+    tests = {}
+    for visibility, label in GROUPS:
+        for q in spec.questions:
+            cases = q.all_cases()
+            idx = [i for i, c in enumerate(cases) if c.visibility == visibility]
+            if idx:
+                group = [cases[i] for i in idx]
+                verdicts, header = grade_group(q, group, [expected[q.id][i] for i in idx], inspection, session, limits)
+                tests[q.id, visibility] = group_test(q, len(cases), visibility, label, group, verdicts, header)
+    return [tests[q.id, v] for q in spec.questions for v, _ in GROUPS if (q.id, v) in tests]
 
 
 def failed_everywhere(spec, message):
+    """Every question listed, each of its tests failed with ``message``."""
     tests = []
     for q in spec.questions:
         cases = q.all_cases()
-        tests += question_tests(q, cases, [(False, "not graded")] * len(cases), message)
+        for visibility, label in GROUPS:
+            group = [c for c in cases if c.visibility == visibility]
+            if group:
+                tests.append(group_test(q, len(cases), visibility, label, group, [(False, "not graded")] * len(group), message))
     return tests
 
 
-def grade_notebook(path, exercise=None, limits=None):
-    """The results.json dict for the notebook at ``path`` (never raises for a bad submission)."""
-    start = time.monotonic()
-    nb, error = read_notebook(path)
-    named = exercise_of(nb)
-    exercise = exercise or named
-    if exercise is None:
-        return finish(start, [], 0.0, f"{error or 'the notebook metadata names no exercise'}; "
+def choose_exercise(given, named):
+    """(exercise id or None, how it was chosen or why none was): the caller's, else the metadata's.
+
+    >>> choose_exercise(None, "ex01-rigid-bodies")
+    ('ex01-rigid-bodies', "the exercise the notebook's metadata names")
+    """
+    if given:
+        return given, "" if named in (None, given) else f"note: the notebook's metadata names {clip(named, 80)}, graded as {given}"
+    if named in exercise_ids():
+        return named, "the exercise the notebook's metadata names"
+    if named:
+        return None, (f"the notebook's metadata names {clip(named, 80)!r}, which is no exercise of this book; "
                       "pass --exercise exNN-name to say which exercise this is")
-    spec = load_spec(exercise)
-    notes = [] if named in (None, exercise) else [f"note: the notebook's metadata names {named}, graded as {exercise}"]
-    if nb is None:
-        return finish(start, failed_everywhere(spec, error), spec.max_score, "\n".join(notes + [error]))
-    notes += [error] if error else []
-    sources = code_cells(nb)
-    if not any(s.strip() for s in sources):
-        msg = "the notebook has no code: expected the exercise's functions in its code cells"
-        return finish(start, failed_everywhere(spec, msg), spec.max_score, "\n".join(notes + [msg]))
-    program = extract(sources)
-    expected = expected_answers(exercise)
-    tests = []
-    for q in spec.questions:
-        tests += grade_question(q, q.all_cases(), expected[q.id], program, limits or Limits())
-    return finish(start, tests, spec.max_score, "\n".join(notes + program.problems))
+    return None, "the notebook metadata names no exercise; pass --exercise exNN-name to say which exercise this is"
 
 
-def finish(start, tests, max_score, output):
+def grade_notebook(path, exercise=None, limits=None, pool=None):
+    """The results.json dict for the notebook at ``path`` (never raises for a bad submission).
+
+    ``exercise`` given, the submission cannot change it; taken from its metadata, the output says so.
+    """
+    if pool is None:
+        with ServerPool() as pool:
+            return grade_notebook(path, exercise, limits, pool)
+    start, limits = time.monotonic(), limits or Limits()
+    data, error = read_submission(path)
+    with Session(pool) as session:
+        inspection = Inspection(error=error) if error else inspect_notebook(session, data, all_targets(), schemas(), limits)
+        exercise, how = choose_exercise(exercise, inspection.exercise)
+        if exercise is None:
+            return finish(start, [], 0.0, "\n".join(filter(None, [inspection.error, how])))
+        spec = load_spec(exercise)
+        graded_as = f" on {exercise} ({how})" if how and not how.startswith("note") else f" on {exercise}"
+        notes = [how] if how.startswith("note") else []
+        if inspection.error:
+            return finish(start, failed_everywhere(spec, inspection.error), spec.max_score,
+                          "\n".join(notes + [inspection.error]), graded_as)
+        notes += inspection.notes + inspection.problems
+        if not any(c.strip() for c in inspection.cells):
+            msg = "the notebook has no code that the grader reads: expected the exercise's functions in its code cells"
+            return finish(start, failed_everywhere(spec, msg), spec.max_score, "\n".join(notes + [msg]), graded_as)
+        tests = grade_questions(spec, inspection, session, limits)
+    return finish(start, tests, spec.max_score, "\n".join(notes), graded_as)
+
+
+def finish(start, tests, max_score, output, graded_as=""):
+    """The results.json dict; every text printable and cut to OUTPUT_CHARS."""
     score = round(sum(t["score"] for t in tests), 2)
-    summary = f"Score {score:g} of {max_score:g}." + (f"\n{output}" if output else "")
-    tests = [{key: printable(value) for key, value in t.items()} for t in tests]
-    return {"score": score, "execution_time": round(time.monotonic() - start, 3), "output": printable(summary), "tests": tests}
+    summary = f"Score {score:g} of {max_score:g}{graded_as}." + (f"\n{output}" if output else "")
+    tests = [{key: printable(clip(value, OUTPUT_CHARS)) if isinstance(value, str) else value for key, value in t.items()}
+             for t in tests]
+    return {"score": score, "execution_time": round(time.monotonic() - start, 3),
+            "output": printable(clip(summary, OUTPUT_CHARS)), "tests": tests}
 
 
 def error_results(message):
     """The results.json of a grading that could not happen at all."""
-    return {"score": 0.0, "execution_time": 0.0, "output": printable(message), "tests": []}
+    return {"score": 0.0, "execution_time": 0.0, "output": printable(clip(message, OUTPUT_CHARS)), "tests": []}
 
 
 def write_results(results, path):
-    """Write results.json atomically (a temporary file renamed over the target)."""
+    """Write results.json atomically and durably (a temporary file, fsynced, renamed over the target)."""
     tmp = f"{path}.tmp{os.getpid()}"
     with open(tmp, "w") as f:
         json.dump(results, f, indent=2)
+        f.flush()
+        os.fsync(f.fileno())
     os.replace(tmp, path)

@@ -10,17 +10,21 @@ from pathlib import Path
 from .paths import REPO, master_path
 from .spec import load_spec
 
-#: The grader's dependencies (numpy and nbformat with nbformat's own), pinned from constraints.txt.
+#: The grader's dependencies (numpy, nbformat's schemas and validator, libseccomp's bindings), pinned
+#: from constraints.txt and requirements.txt.
 DEPENDENCIES = ("numpy", "nbformat", "fastjsonschema", "jsonschema", "jsonschema-specifications", "referencing",
-                "rpds-py", "attrs", "jupyter_core", "platformdirs", "traitlets", "typing_extensions")
+                "rpds-py", "attrs", "jupyter_core", "platformdirs", "traitlets", "typing_extensions", "pyseccomp")
 
 SETUP = """#!/usr/bin/env bash
 # Gradescope runs this once when it builds the autograder image (choose a base image with
 # Python >= 3.11, e.g. Ubuntu 24.04). The grader's pinned dependencies go into their own venv.
 set -euo pipefail
 cd /autograder/source
+# bubblewrap isolates submissions where the container allows namespaces; libseccomp2 is the
+# grader's seccomp filter, its isolation where it does not (the grader refuses to run code without)
+apt-get update && apt-get install -y bubblewrap libseccomp2
 if ! python3 -m venv --help >/dev/null 2>&1 || ! python3 -c "import ensurepip" 2>/dev/null; then
-    apt-get update && apt-get install -y python3 python3-venv
+    apt-get install -y python3 python3-venv
 fi
 python3 -m venv /autograder/venv
 /autograder/venv/bin/python -m pip install --no-cache-dir -r requirements.txt
@@ -28,15 +32,16 @@ python3 -m venv /autograder/venv
 
 RUN = """#!/usr/bin/env bash
 # Gradescope runs this for every submission, as root. GRADING_AUTOGRADER_ROOT replaces
-# /autograder for a local try (the grader's own tests use it).
+# /autograder for a local try (the grader's own tests use it). Python runs isolated (-I: no
+# PYTHON* variables, no user site, not the working folder), with the grader's own copy first.
 set -uo pipefail
 ROOT="${{GRADING_AUTOGRADER_ROOT:-/autograder}}"
 mkdir -p "$ROOT/results"
-export PYTHONPATH="$ROOT/source/lib"
 export GRADING_SOLUTIONS="$ROOT/source/solutions"
 PYTHON="$ROOT/venv/bin/python"
 [ -x "$PYTHON" ] || PYTHON=python3
-"$PYTHON" -m grading grade "$ROOT/submission" --exercise {exercise} --out "$ROOT/results/results.json"
+"$PYTHON" -I -c 'import runpy, sys; sys.path.insert(0, sys.argv.pop(1)); runpy.run_module("grading", run_name="__main__")' \\
+    "$ROOT/source/lib" grade "$ROOT/submission" --exercise {exercise} --out "$ROOT/results/results.json"
 """
 
 

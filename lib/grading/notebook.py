@@ -1,6 +1,9 @@
 """Reading a notebook that may be broken or hostile: every failure becomes a clear message.
 
->>> read_notebook_text("{not json")[1]
+Plain JSON and nbformat's own schema (checked with fastjsonschema, as nbformat does), without
+nbformat itself: this module also runs inside the sandbox, where a submission is read.
+
+>>> read_notebook_text("{not json", {})[1]
 'the file is not a valid notebook: it is not JSON (Expecting property name enclosed in double quotes at line 1, column 2)'
 """
 
@@ -9,10 +12,7 @@ import json
 import os
 import re
 import stat
-import warnings
 from pathlib import Path
-
-import nbformat
 
 #: Lone UTF-16 surrogates: what Python decodes an undecodable byte of a file name to, and what
 #: JSON's "\\ud800" escapes give; they cannot be written as UTF-8.
@@ -21,9 +21,45 @@ SURROGATES = re.compile("[\ud800-\udfff]")
 #: Notebooks larger than this are refused before parsing.
 MAX_NOTEBOOK_BYTES = 20 * 1024 * 1024
 
+_validators = {}
 
-def read_notebook_text(text):
-    """(notebook, None) for a valid nbformat-4 notebook; (notebook, note) for one that breaks the
+
+def schema_problem(data, schemas):
+    """The first way ``data`` breaks nbformat 4's schema for its minor version (``schemas``: minor -> schema), or None.
+
+    >>> schema_problem({"cells": []}, nbformat_schemas())
+    "data must contain ['metadata', 'nbformat_minor', 'nbformat'] properties"
+    """
+    import fastjsonschema
+
+    minor = data.get("nbformat_minor")
+    key = str(minor) if str(minor) in schemas else "latest"
+    if key not in schemas:
+        return None
+    if key not in _validators:
+        _validators[key] = fastjsonschema.compile(schemas[key])
+    try:
+        _validators[key](data)
+    except fastjsonschema.JsonSchemaException as exc:
+        return str(exc).splitlines()[0][:300]
+    except RecursionError:
+        return "it is nested too deeply to check"
+    return None
+
+
+def nbformat_schemas():
+    """nbformat's JSON schemas of nbformat 4, by minor version ("latest" for the newest), read from its files."""
+    import importlib.util
+
+    folder = Path(importlib.util.find_spec("nbformat").submodule_search_locations[0]) / "v4"
+    schemas = {"latest": json.loads((folder / "nbformat.v4.schema.json").read_text())}
+    for path in folder.glob("nbformat.v4.*.schema.json"):
+        schemas[path.name.split(".")[2]] = json.loads(path.read_text())
+    return schemas
+
+
+def read_notebook_text(text, schemas):
+    """(notebook dict, None) for a valid nbformat-4 notebook; (notebook, note) for one that breaks the
     schema but whose cells can be read; else (None, message saying what is wrong)."""
     try:
         data = json.loads(text)
@@ -35,20 +71,15 @@ def read_notebook_text(text):
         return None, "the file is not a notebook: expected a JSON object with a 'cells' list (nbformat 4)"
     major = data.get("nbformat")
     if major != 4:
-        return None, (f"the notebook is in nbformat {major}, expected nbformat 4: open it in a current "
+        return None, (f"the notebook is in nbformat {str(major)[:20]}, expected nbformat 4: open it in a current "
                       "Jupyter (JupyterLab or Notebook 7) and save it again")
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            nb = nbformat.from_dict(data)
-            nbformat.validate(nb)
-    except Exception as exc:  # nbformat raises several kinds; all mean "not a valid notebook"
-        problem = f"the notebook does not follow nbformat 4: {str(exc).splitlines()[0][:300]}"
-        if not has_readable_cells(data):
-            return None, problem
-        return nbformat.from_dict({"cells": data["cells"], "metadata": data.get("metadata") or {}}), (
-            f"note: {problem}; its code cells were graded all the same (Jupyter opens such notebooks too)")
-    return nb, None
+    problem = schema_problem(data, schemas)
+    if problem is None:
+        return data, None
+    problem = f"the notebook does not follow nbformat 4: {problem}"
+    if not has_readable_cells(data):
+        return None, problem
+    return data, f"note: {problem}; its code cells were graded all the same (Jupyter opens such notebooks too)"
 
 
 def has_readable_cells(data):
@@ -86,32 +117,45 @@ def read_regular_file(path, limit):
         os.close(fd)
 
 
-def read_notebook(path):
-    """(notebook, None), (notebook, note) or (None, message) for the notebook file at ``path``; see read_notebook_text."""
+def read_submission(path):
+    """(bytes, None) or (None, message) for the submitted file at ``path``, read without parsing it."""
     try:
         raw = read_regular_file(path, MAX_NOTEBOOK_BYTES + 1)
     except OSError as exc:
         why = "it is a symbolic link" if exc.errno == errno.ELOOP else exc.strerror
-        return None, f"cannot read the notebook {Path(path).name}: {why}; submit the notebook file itself"
+        return None, f"cannot read the notebook {printable(Path(path).name)[:100]}: {why}; submit the notebook file itself"
     if len(raw) > MAX_NOTEBOOK_BYTES:
         return None, f"the notebook is larger than {MAX_NOTEBOOK_BYTES // 2**20} MiB; clear its outputs and submit again"
-    return read_notebook_text(raw.decode("utf-8", errors="replace"))
+    return raw, None
+
+
+def read_notebook(path):
+    """(notebook, None), (notebook, note) or (None, message) for a trusted notebook file (a master)."""
+    raw, error = read_submission(path)
+    if error:
+        return None, error
+    return read_notebook_text(raw.decode("utf-8", errors="replace"), nbformat_schemas())
 
 
 def code_cells(nb):
-    """The sources of the notebook's code cells, in order (empty if it has none)."""
-    return [cell.source if isinstance(cell.source, str) else "".join(cell.source)
-            for cell in nb.cells if cell.get("cell_type") == "code"]
+    """The sources of the notebook's code cells, in order (empty if it has none).
+
+    >>> code_cells({"cells": [{"cell_type": "code", "source": ["x = 1\\n", "y = 2"]}, {"cell_type": "markdown", "source": "#"}]})
+    ['x = 1\\ny = 2']
+    """
+    return [cell["source"] if isinstance(cell["source"], str) else "".join(cell["source"])
+            for cell in nb["cells"] if cell.get("cell_type") == "code"]
 
 
 def exercise_of(nb):
     """The exercise id named in the notebook's metadata (metadata.grading.exercise), or None.
 
-    >>> exercise_of(nbformat.v4.new_notebook(metadata={"grading": {"exercise": "ex01-rigid-bodies"}}))
+    >>> exercise_of({"metadata": {"grading": {"exercise": "ex01-rigid-bodies"}}})
     'ex01-rigid-bodies'
     """
-    meta = nb.metadata.get("grading") if nb is not None else None
-    exercise = meta.get("exercise") if isinstance(meta, dict) else None
+    meta = nb.get("metadata") if nb is not None else None
+    grading = meta.get("grading") if isinstance(meta, dict) else None
+    exercise = grading.get("exercise") if isinstance(grading, dict) else None
     return exercise if isinstance(exercise, str) else None
 
 

@@ -1,0 +1,230 @@
+"""One job in a freshly forked child: read the request, set the limits, do the job, write the reply.
+
+Two jobs (requests and replies: :mod:`grading.sandbox.protocol`):
+
+- ``inspect`` reads the notebook (JSON, nbformat's schema, the code cells within the code budget)
+  and lists what it defines; it runs no submitted code, so its reply can be believed;
+- ``run`` extracts the code again (:mod:`grading.extract`), runs the statements a question needs
+  and calls its function on the cases it was given (one visibility group: a child never sees the
+  inputs of another group). It never sees an expected value, so a reply can only claim answers.
+"""
+
+import ast
+import builtins
+import ctypes
+import importlib.abc
+import json
+import linecache
+import os
+import resource
+import signal
+import sys
+import traceback
+
+import numpy as np
+
+from ...extract import extract
+from ...notebook import code_cells, exercise_of, read_notebook_text
+from .. import protocol
+from ..policy import PR_SET_PDEATHSIG
+
+#: Packages besides the standard library that submitted code may import (the exercises' rules:
+#: numpy, not the book's rigidbody, scipy or sympy, which would answer the questions).
+ALLOWED_PACKAGES = ("numpy",)
+
+#: What a failed import is told.
+IMPORT_RULE = ("while grading, code can import only numpy and Python's standard library (math, cmath, functools, "
+               "itertools, ...); the exercises' rules ask for numpy, not rigidbody")
+
+#: The request and reply descriptors, once the child has moved them out of the way.
+REQUEST_FD, REPLY_FD = 3, 4
+
+#: The most numbers one answer may hold.
+MAX_NUMBERS = 10000
+
+
+class OnlyAllowedPackages(importlib.abc.MetaPathFinder):
+    """Refuses packages outside the standard library other than ALLOWED_PACKAGES, wherever they are."""
+
+    def find_spec(self, name, path=None, target=None):
+        top = name.partition(".")[0]
+        if top not in sys.stdlib_module_names and top not in ALLOWED_PACKAGES:
+            raise ModuleNotFoundError(f"No module named {name!r}", name=name)
+        return None
+
+
+def limit(kind, value):
+    """Lower a resource limit to ``value`` (soft and hard; never above a lower hard limit already set)."""
+    hard = resource.getrlimit(kind)[1]
+    value = value if hard == resource.RLIM_INFINITY else min(value, hard)
+    resource.setrlimit(kind, (value, value))
+
+
+def set_limits(limits):
+    """CPU seconds (SIGXCPU, then SIGKILL a second later), memory, reply size, no cores, processes or many files."""
+    cpu = int(limits["cpu_seconds"])
+    hard = resource.getrlimit(resource.RLIMIT_CPU)[1]
+    resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1 if hard == resource.RLIM_INFINITY else min(cpu + 1, hard)))
+    limit(resource.RLIMIT_AS, int(limits["memory_bytes"]))
+    limit(resource.RLIMIT_FSIZE, protocol.REPLY_BYTES)
+    limit(resource.RLIMIT_CORE, 0)
+    limit(resource.RLIMIT_NPROC, 0)
+    limit(resource.RLIMIT_NOFILE, 64)
+
+
+def within_budget(sources):
+    """(cells kept, problems): cells in order while the code budget lasts; a cell too large becomes ''.
+
+    >>> within_budget(["x = 1", "y" * protocol.MAX_CODE_BYTES, "z = 2"])[0]
+    ['x = 1', '', 'z = 2']
+    """
+    kept, problems, used = [], [], 0
+    for index, source in enumerate(sources, start=1):
+        size = len(source.encode("utf-8", "replace"))
+        if used + protocol.CELL_OVERHEAD > protocol.MAX_CODE_BYTES:
+            rest = sum(1 for s in sources[index - 1:] if s.strip())
+            problems.append(f"... and the {rest} code cells from cell {index} on were skipped: the notebook's code is "
+                            f"over the grader's limit of {protocol.MAX_CODE_BYTES // 1024} KiB")
+            break
+        if used + protocol.CELL_OVERHEAD + size > protocol.MAX_CODE_BYTES:
+            kept.append("")
+            used += protocol.CELL_OVERHEAD
+            if len(problems) < protocol.SHOWN_PROBLEMS:
+                problems.append(f"code cell {index} was skipped: it holds {size / 1024:.0f} KiB of code, over the grader's "
+                                f"limit of {protocol.MAX_CODE_BYTES // 1024} KiB of code for a notebook")
+            continue
+        kept.append(source)
+        used += protocol.CELL_OVERHEAD + size
+    return kept, problems
+
+
+def inspect(request, data):
+    """Read the notebook: exercise, notes, the code cells to grade, what they define."""
+    nb, note = read_notebook_text(data.decode("utf-8", errors="replace"), request["schemas"])
+    if nb is None:
+        return {"error": note}
+    cells, skipped = within_budget(code_cells(nb))
+    program = extract(cells)
+    names = sorted({n for s in program.statements for n in s.names})
+    unusual = [n for n in names if not n.isascii()]
+    return {"exercise": exercise_of(nb), "notes": [note] if note else [], "cells": cells,
+            "problems": skipped + program.problems, "defined": [t for t in request["targets"] if program.defines(t)],
+            "names": [protocol.clip(n, protocol.NAME_CHARS + 3) for n in names[:protocol.SHOWN_NAMES]],
+            "name_count": len(names), "unusual": [protocol.clip(n, protocol.NAME_CHARS + 3) for n in unusual[:3]]}
+
+
+def argument(value):
+    """Inputs arrive as JSON; lists become float arrays, as the exercises promise (reference.as_argument)."""
+    return np.array(value, dtype=float) if isinstance(value, list) else value
+
+
+def real_part(value):
+    """``value`` itself, or its real part if it is complex with every imaginary part zero; TypeError otherwise."""
+    if not np.iscomplexobj(value):
+        return value
+    parts = np.asarray(value)
+    if np.any(parts.imag != 0):
+        raise TypeError(f"returned complex numbers (imaginary parts up to {np.max(np.abs(parts.imag)):.3g}); "
+                        "expected real numbers")
+    return parts.real
+
+
+def to_json(value, depth=0):
+    """A returned value as JSON numbers (nested lists), or raise TypeError saying what it was."""
+    if isinstance(value, (str, bytes)) or value is None or depth > 3:
+        raise TypeError(f"returned {type(value).__name__}, expected numbers (an array, a list or a float)")
+    value = real_part(value)
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        if isinstance(value, (tuple, list)):
+            return [to_json(v, depth + 1) for v in value]
+        raise TypeError(f"returned {type(value).__name__}, expected numbers (an array, a list or a float)") from None
+    if arr.size > MAX_NUMBERS:
+        raise TypeError(f"returned an array of {arr.size} numbers; expected a small array")
+    return arr.tolist()
+
+
+def describe(exc):
+    frames = traceback.extract_tb(exc.__traceback__)
+    where = next((f" ({f.filename} line {f.lineno})" for f in reversed(frames) if f.filename.startswith("<cell")), "")
+    rule = f"; {IMPORT_RULE}" if isinstance(exc, ImportError) else ""
+    return f"{type(exc).__name__}: {protocol.clip(exc, 500)}{where}{rule}"
+
+
+def run(request):
+    """Run the statements the target needs, then the target on each case."""
+    statements = extract(request["cells"]).needed_by(request["target"])
+    namespace = {"__name__": "__submission__", "__builtins__": builtins}
+    problems = []
+    for st in statements:
+        linecache.cache[st.filename] = (len(st.source), None, st.source.splitlines(True), st.filename)
+        try:
+            tree = ast.parse(st.source, st.filename)
+            code = compile(ast.increment_lineno(tree, st.lineno - 1), st.filename, "exec")
+            exec(code, namespace)
+        except BaseException as exc:  # noqa: B036 - sys.exit and KeyboardInterrupt cost only this statement
+            if len(problems) < 2 * protocol.SHOWN_PROBLEMS:
+                problems.append(f"{st.filename} line {st.lineno} failed: {describe(exc)}")
+    target, results = request["target"], []
+    if target not in namespace:
+        return {"problems": problems, "missing": True, "results": []}
+    for args in request["cases"]:
+        try:
+            obj = namespace[target]
+            value = obj(*[argument(a) for a in args]) if request["kind"] == "function" else obj
+        except BaseException as exc:  # noqa: B036
+            results.append({"error": describe(exc)})
+            continue
+        try:
+            results.append({"value": to_json(value)})
+        except BaseException as exc:  # noqa: B036 - a hostile value may raise anything while converted
+            results.append({"invalid": protocol.clip(exc, 300)})
+    return {"problems": problems, "missing": False, "results": results}
+
+
+def write_reply(reply):
+    """The reply, over whatever the submission may have written to the reply descriptor."""
+    data = json.dumps(reply).encode()
+    os.ftruncate(REPLY_FD, 0)
+    written = 0
+    while written < len(data):
+        written += os.pwrite(REPLY_FD, data[written:], written)
+
+
+def read_all(fd):
+    chunks = []
+    while chunk := os.read(fd, 1 << 20):
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+def child(request_fd, reply_fd, devnull, server):
+    """In a fresh fork of the server (pid ``server``): descriptors, limits, the job, the reply; never returns."""
+    try:
+        try:
+            if ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0) != 0:  # die with the server
+                raise OSError("prctl(PR_SET_PDEATHSIG) failed")
+            if os.getppid() != server:  # it died before that: nobody waits for this job
+                raise OSError("the server is gone")
+            for fd, target in ((request_fd, REQUEST_FD + 10), (reply_fd, REPLY_FD + 10)):
+                os.dup2(fd, target)
+            for fd in (0, 1, 2):
+                os.dup2(devnull, fd)
+            os.dup2(REQUEST_FD + 10, REQUEST_FD)
+            os.dup2(REPLY_FD + 10, REPLY_FD)
+            os.closerange(REPLY_FD + 1, resource.getrlimit(resource.RLIMIT_NOFILE)[0])
+            request, data = protocol.split_request(read_all(REQUEST_FD))
+            os.close(REQUEST_FD)
+            set_limits(request["limits"])
+            sys.meta_path.insert(0, OnlyAllowedPackages())
+        except BaseException as exc:  # noqa: B036 - never run a submission unconfined
+            write_reply({"confine_error": protocol.clip(f"{type(exc).__name__}: {exc}", 300)})
+            os._exit(protocol.CONFINE_FAILED)
+        try:
+            reply = inspect(request, data) if request["job"] == "inspect" else run(request)
+        except BaseException as exc:  # noqa: B036 - a limit hit while reading (MemoryError, RecursionError)
+            reply = {"error": f"{type(exc).__name__}: {protocol.clip(exc, 300)}"}
+        write_reply(reply)
+    finally:
+        os._exit(0)

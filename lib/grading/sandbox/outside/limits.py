@@ -1,0 +1,26 @@
+"""The limits of one child (one job): CPU seconds, wall-clock seconds and memory."""
+
+from dataclasses import dataclass
+
+#: Default limits per job.
+CPU_SECONDS = 5
+MEMORY_BYTES = 2 * 1024**3
+
+
+@dataclass(frozen=True)
+class Limits:
+    cpu_seconds: int = CPU_SECONDS
+    memory_bytes: int = MEMORY_BYTES
+
+    @property
+    def wall_seconds(self):
+        """Room for a loaded machine: twice the CPU time and three seconds more."""
+        return 2 * self.cpu_seconds + 3
+
+    def as_request(self):
+        """The limits as a request carries them (:mod:`grading.sandbox.protocol`).
+
+        >>> Limits(3).as_request()
+        {'cpu_seconds': 3, 'memory_bytes': 2147483648}
+        """
+        return {"cpu_seconds": self.cpu_seconds, "memory_bytes": self.memory_bytes}
