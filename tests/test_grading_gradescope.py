@@ -2,9 +2,12 @@
 
 import csv
 import json
+import os
 import shutil
+import signal
 import subprocess
 import sys
+import time
 import zipfile
 from pathlib import Path
 
@@ -73,7 +76,7 @@ def test_batch_command_writes_one_row_per_submission(tmp_path):
         rows = list(csv.DictReader(f))
     assert [r["submission"] for r in rows] == ["honest.ipynb", "invalid_json.ipynb", "renamed.ipynb"]
     assert [float(r["score"]) for r in rows] == [10, 0, 8]
-    assert list(rows[0]) == ["submission", "score", "max_score", "q1", "q2", "q3", "q4", "q5", "error"]
+    assert list(rows[0]) == ["submission", "score", "max_score", "q1", "q2", "q3", "q4", "q5", "error", "sha256", "grader"]
     assert float(rows[2]["q1"]) == 0 and float(rows[2]["q2"]) == 2 and "not JSON" in rows[1]["error"]
 
 
@@ -82,3 +85,38 @@ def test_run_autograder_refuses_a_submission_that_links_to_its_solutions(autogra
     (tmp_path / "submission" / f"{EXERCISE}.ipynb").symlink_to(tmp_path / "source" / "solutions" / f"{EXERCISE}.ipynb")
     results = run_autograder(autograder_zip, tmp_path, [])
     assert results["score"] == 0 and "symbolic link" in results["output"]
+
+
+def csv_rows(path):
+    if not path.exists():
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_a_batch_killed_half_way_is_completed_by_resume_with_every_row_exactly_once(tmp_path):
+    folder = tmp_path / "submissions"
+    folder.mkdir()
+    names = [f"s{k:02d}.ipynb" for k in range(12)]
+    for k, name in enumerate(names):
+        shutil.copy(CORPUS / ("renamed.ipynb" if k % 3 == 0 else "honest.ipynb"), folder / name)
+    csv_path = tmp_path / "grades.csv"
+    command = [sys.executable, "-m", "grading", "batch", str(folder), "--exercise", EXERCISE, "--csv", str(csv_path), "--jobs", "2"]
+    batch = subprocess.Popen(command, stdout=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.monotonic() + 120
+    while len(csv_rows(csv_path)) < 4 and time.monotonic() < deadline and batch.poll() is None:
+        time.sleep(0.02)
+    os.killpg(batch.pid, signal.SIGKILL)
+    batch.wait()
+    before = csv_rows(csv_path)
+    assert 4 <= len(before) < len(names), "the batch was not killed half-way"
+    with open(csv_path, "a") as f:
+        f.write("s11.ipynb,10.0,1")  # a row torn by the kill
+    graded_before = {r["submission"]: os.stat(tmp_path / "grades.results" / f"{r['submission']}.json").st_mtime_ns for r in before}
+    subprocess.run(command + ["--resume"], check=True, stdout=subprocess.DEVNULL, timeout=300)
+    after = csv_rows(csv_path)
+    assert [r["submission"] for r in after] == names
+    assert [float(r["score"]) for r in after] == [8.0 if k % 3 == 0 else 10.0 for k in range(12)]
+    assert {r["submission"]: r for r in after if r["submission"] in graded_before} == {r["submission"]: r for r in before}
+    assert all(os.stat(tmp_path / "grades.results" / f"{n}.json").st_mtime_ns == t for n, t in graded_before.items())
+    assert sorted(p.name for p in (tmp_path / "grades.results").iterdir()) == [f"{n}.json" for n in names]

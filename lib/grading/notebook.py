@@ -28,7 +28,7 @@ def schema_problem(data, schemas):
     """The first way ``data`` breaks nbformat 4's schema for its minor version (``schemas``: minor -> schema), or None.
 
     >>> schema_problem({"cells": []}, nbformat_schemas())
-    "data must contain ['metadata', 'nbformat_minor', 'nbformat'] properties"
+    "data must contain ['metadata', 'nbformat', 'nbformat_minor'] properties"
     """
     import fastjsonschema
 
