@@ -200,6 +200,46 @@ def test_broken_notebooks_explain_what_was_expected(graded):
     assert "cell 1 was skipped: it holds 17578 KiB of code" in rows["memory_bomb_cell.ipynb"]["error"]
 
 
+def number_texts(value):
+    """The JSON texts of the non-integer numbers in a case's arguments (what a leak would print)."""
+    if isinstance(value, (list, tuple)):
+        return [t for v in value for t in number_texts(v)]
+    return [json.dumps(value)[:10]] if isinstance(value, float) and not value.is_integer() else []
+
+
+def test_no_hidden_input_reaches_a_visible_test(graded):
+    from grading.spec import load_spec
+
+    _, _, folder, _, _ = graded
+    results = json.loads((folder / "hidden_inputs_in_visible.ipynb.json").read_text())
+    visible = "\n".join(t["output"] for t in results["tests"] if t["visibility"] == "visible")
+    assert "LEAK" in visible
+    cases = [c for q in load_spec(EXERCISE).questions for c in q.all_cases()]
+    public = {t for c in cases if c.public for t in number_texts(c.args)}
+    hidden = {t for c in cases if not c.public for t in number_texts(c.args)} - public
+    assert len(hidden) > 50 and not [t for t in hidden if t in visible]
+
+
+def sysv_objects():
+    return {kind: Path(f"/proc/sysvipc/{kind}").read_text().splitlines()[1:] for kind in ("shm", "msg")}
+
+
+def test_nothing_a_child_made_outlives_it(graded):
+    leftover = {kind: [line for line in lines if line.split()[0] in ("291089", "22337")] for kind, lines in sysv_objects().items()}
+    assert leftover == {"shm": [], "msg": []}  # keys 0x47111 and 0x5741
+    assert not any(Path(d, "grading-stash").exists() for d in ("/tmp", "/dev/shm", "/var/tmp"))
+
+
+def test_the_exercise_named_by_the_caller_is_the_one_graded(graded, tmp_path):
+    _, rows, _, _, _ = graded
+    assert "metadata names ex01-rigid-bodies, graded as ex02-angular-velocity" in rows["other_exercise_correct.ipynb"]["error"]
+    from grading.cli import main
+
+    main(["grade", str(CORPUS / "other_exercise_correct.ipynb"), "--out", str(tmp_path / "results.json")])
+    results = json.loads((tmp_path / "results.json").read_text())
+    assert results["output"].startswith("Score 8 of 8 on ex01-rigid-bodies (the exercise the notebook's metadata names).")
+
+
 def outputs(name, exercise=EXERCISE):
     from grading.grader import grade_notebook
     from grading.sandbox.outside import Limits

@@ -25,7 +25,7 @@ from .spec import exercise_ids, load_spec
 GROUPS = (("visible", "public cases"), ("after_published", "hidden cases"), ("hidden", "randomized hidden cases"))
 
 #: The most characters of one test's output (and of the overall output) that results.json holds.
-OUTPUT_CHARS = 20000
+OUTPUT_CHARS = 8000
 
 
 @functools.lru_cache(maxsize=None)
