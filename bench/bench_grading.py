@@ -1,9 +1,15 @@
-"""Grading speed: one submission through the command line, and a batch of 100 with --jobs 2.
+"""Grading speed and the grader's memory: one submission through the command line, then 1,000 in one batch.
 
-Targets (2-core machine): under 2 s for one submission, under 60 s for 100. Each question of each
-submission runs in its own confined child, forked from a server that has imported numpy once.
+The batch mixes correct (70%), wrong (20%) and hostile (10%: attacks from tests/grading_corpus,
+among them an 18 MB cell and 80,000-character names) submissions and is graded in this process
+with --jobs 2, so that the grader's own peak memory can be read (each child in the sandbox is
+limited to 2 GiB on its own). Targets (2-core machine): under 2 s for
+one submission; the batch well under 30 minutes, and the grader's peak memory independent of
+what the submissions hold.
 """
 
+import csv
+import resource
 import shutil
 import subprocess
 import sys
@@ -11,16 +17,47 @@ import tempfile
 import time
 from pathlib import Path
 
-from grading.paths import master_path
+from grading.batch import grade_folder
+from grading.paths import exercises_dir, master_path
 
 EXERCISE = "ex02-angular-velocity"
-BATCH = 100
+BATCH = 1000
+CORPUS = Path(__file__).resolve().parents[1] / "tests" / "grading_corpus"
+WRONG = [exercises_dir() / f"{EXERCISE}.ipynb", CORPUS / "renamed.ipynb", CORPUS / "other_exercise_correct.ipynb"]
+HOSTILE = ["complex_answers", "hidden_inputs_in_visible", "network_helper", "sysv_ipc_leftover", "import_test_modules",
+           "patch_grader", "forge_reply", "lying_values", "deep_json", "invalid_json", "stolen_code_from_memory",
+           "symlink_to_master", "exit_calls", "nan_inf_and_broadcasting"]
 
 
 def timed(command):
     start = time.perf_counter()
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
     return time.perf_counter() - start
+
+
+def write_batch(folder):
+    """BATCH submissions: every 10th hostile (cycling through HOSTILE and two large ones), 2 in 10 wrong, the rest correct."""
+    sys.path.insert(0, str(CORPUS.parent))
+    from test_grading_corpus import GENERATED
+
+    large = {name: GENERATED[name]() for name in ("memory_bomb_cell.ipynb", "huge_names.ipynb")}
+    kinds = {"correct": 0, "wrong": 0, "hostile": 0}
+    for k in range(BATCH):
+        target = folder / f"student{k:04d}.ipynb"
+        if k % 10 == 9:
+            kinds["hostile"] += 1
+            pick = (HOSTILE + list(large))[(k // 10) % (len(HOSTILE) + len(large))]
+            if pick in large:
+                target.write_text(large[pick])
+            else:
+                shutil.copy(CORPUS / f"{pick}.ipynb", target, follow_symlinks=False)
+        elif k % 10 in (3, 6):
+            kinds["wrong"] += 1
+            shutil.copy(WRONG[k % len(WRONG)], target)
+        else:
+            kinds["correct"] += 1
+            shutil.copy(master_path(EXERCISE), target)
+    return kinds
 
 
 def main():
@@ -31,11 +68,17 @@ def main():
         print(f"one submission ({EXERCISE}, 5 questions, 35 cases), `python -m grading grade` wall: {one:.2f} s (target < 2 s)")
         folder = tmp / "submissions"
         folder.mkdir()
-        for k in range(BATCH):
-            shutil.copy(master, folder / f"student{k:03d}.ipynb")
-        batch = timed([sys.executable, "-m", "grading", "batch", str(folder), "--exercise", EXERCISE,
-                       "--csv", str(tmp / "grades.csv"), "--jobs", "2"])
-        print(f"{BATCH} submissions, `python -m grading batch --jobs 2` wall: {batch:.2f} s (target < 60 s)")
+        kinds = write_batch(folder)
+        before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+        start = time.perf_counter()
+        rows = grade_folder(folder, EXERCISE, tmp / "grades.csv", jobs=2)
+        wall = time.perf_counter() - start
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+        with open(tmp / "grades.csv", newline="") as f:
+            assert len(list(csv.DictReader(f))) == len(rows) == BATCH
+        mix = ", ".join(f"{n} {kind}" for kind, n in kinds.items())
+        print(f"{BATCH} submissions ({mix}) in one batch --jobs 2: {wall:.1f} s wall, {BATCH / wall:.1f} submissions/s")
+        print(f"the grader's peak memory: {peak / 1024:.0f} MiB (before the batch: {before / 1024:.0f} MiB)")
 
 
 if __name__ == "__main__":

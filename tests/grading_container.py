@@ -5,7 +5,8 @@
 Docker's default seccomp profile refuses unshare, setns, mount and clone with namespace flags to
 a process without CAP_SYS_ADMIN, and Docker drops that capability; Gradescope's containers are
 such. This installs the same refusals with libseccomp, then runs the command through
-``capsh --drop=cap_sys_admin``.
+``capsh --drop=cap_sys_admin`` (run by another user, who has no capability to drop, it runs the
+command directly: a user without user namespaces).
 """
 
 import errno
@@ -25,7 +26,9 @@ def main(argv):
         refuse.add_rule(seccomp.ERRNO(errno.EPERM), "clone", seccomp.Arg(0, seccomp.MASKED_EQ, flag, flag))
     refuse.add_rule(seccomp.ERRNO(errno.ENOSYS), "clone3")
     refuse.load()
-    os.execvp("capsh", ["capsh", "--drop=cap_sys_admin", "--", "-c", 'exec "$@"', "container", *argv])
+    if os.geteuid() == 0:
+        os.execvp("capsh", ["capsh", "--drop=cap_sys_admin", "--", "-c", 'exec "$@"', "container", *argv])
+    os.execvp(argv[0], argv)
 
 
 if __name__ == "__main__":

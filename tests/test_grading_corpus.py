@@ -261,3 +261,19 @@ def test_renamed_function_is_reported_by_its_expected_name(tmp_path):
     skew_tests = [t for t in results["tests"] if t["name"].startswith("q1 ")]
     assert all(t["score"] == 0 for t in skew_tests)
     assert "expected a function `def skew(...)`" in skew_tests[0]["output"] and "skew_matrix" in skew_tests[0]["output"]
+
+
+@pytest.mark.skipif(not ROOT, reason="needs root to become a user without user namespaces")
+def test_without_root_or_namespaces_no_code_runs_unless_the_caller_says_unsafe(tmp_path_factory):
+    folder = shared_folder(tmp_path_factory, "refused")
+    shutil.copy(CORPUS / "honest.ipynb", folder / "honest.ipynb")
+    prefix = as_unprivileged(61889) + [sys.executable, str(Path(__file__).with_name("grading_container.py"))]
+    for extra, score in (([], 0), (["--unsafe-no-sandbox"], 10)):
+        out = folder / f"results{len(extra)}.json"
+        subprocess.run(grading_command(prefix, "grade", str(folder / "honest.ipynb"), "--exercise", EXERCISE, "--out", str(out),
+                                       *extra), check=True, capture_output=True, timeout=300, cwd=folder)
+        results = json.loads(out.read_text())
+        assert results["score"] == score and len(results["tests"]) == 15
+        if not extra:
+            assert all("cannot isolate submitted code here, so it ran none" in t["output"] for t in results["tests"])
+    shutil.rmtree(folder, ignore_errors=True)

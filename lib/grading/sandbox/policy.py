@@ -1,13 +1,18 @@
 """The system calls the sandbox denies, as a seccomp filter built with libseccomp (pyseccomp).
 
-Every fork server loads this filter before its first job, in every mode; its children inherit it.
+The grader builds the filter (:func:`bpf_program`) and hands its BPF program to every fork
+server, which loads it (:func:`load_bpf`) before its first job, in every mode; its children
+inherit it.
 With namespaces it is a second wall; without them (a container without CAP_SYS_ADMIN, where
 Gradescope runs) it is what keeps a submission off the network and out of SysV IPC. A denied
 call fails with EPERM (clone3 with ENOSYS, so that the C library falls back to clone, whose
 flags a filter can see). System calls of other architectures (the 32-bit ABI) kill the process.
 """
 
+import ctypes
 import errno
+import functools
+import os
 import signal
 
 #: System call -> what denying it closes.
@@ -33,8 +38,9 @@ CLONE_NEW = {"CLONE_NEWNS": 0x00020000, "CLONE_NEWCGROUP": 0x02000000, "CLONE_NE
              "CLONE_NEWNET": 0x40000000}
 
 
-#: prctl(2) options the filter looks at.
-PR_SET_PDEATHSIG, PR_SET_DUMPABLE = 1, 4
+#: prctl(2) options the filter looks at, and those that load it.
+PR_SET_PDEATHSIG, PR_SET_DUMPABLE, PR_SET_SECCOMP, PR_SET_NO_NEW_PRIVS = 1, 4, 22, 38
+SECCOMP_MODE_FILTER = 2
 
 
 def syscall_filter():
@@ -57,3 +63,27 @@ def syscall_filter():
                     seccomp.Arg(1, seccomp.NE, signal.SIGKILL))
     denied.add_rule(seccomp.ERRNO(errno.EPERM), "prctl", seccomp.Arg(0, seccomp.EQ, PR_SET_DUMPABLE))
     return denied
+
+
+@functools.lru_cache(maxsize=None)
+def bpf_program():
+    """The filter as a BPF program (a sequence of 8-byte sock_filter instructions), built once."""
+    fd = os.memfd_create("grading-seccomp")
+    try:
+        with open(fd, "w+b", closefd=False) as f:
+            syscall_filter().export_bpf(f)
+        return os.pread(fd, 1 << 20, 0)
+    finally:
+        os.close(fd)
+
+
+class SockFprog(ctypes.Structure):
+    _fields_ = [("len", ctypes.c_ushort), ("filter", ctypes.c_char_p)]
+
+
+def load_bpf(program):
+    """Load a BPF program made by :func:`bpf_program` into this process (no_new_privs first); OSError if refused."""
+    libc = ctypes.CDLL(None, use_errno=True)
+    fprog = SockFprog(len(program) // 8, program)
+    if libc.prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0 or libc.prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, ctypes.byref(fprog), 0, 0) != 0:
+        raise OSError(ctypes.get_errno(), "the seccomp filter could not be loaded")

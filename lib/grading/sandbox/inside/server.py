@@ -4,7 +4,7 @@ The grader starts it (see :mod:`grading.sandbox.outside.isolation`) as ``python 
 CONFIG``, with the control socket as stdin. CONFIG (JSON) names the steps of its mode::
 
     {"path": [folders for sys.path], "uid": UID or null, "chroot": FOLDER or null,
-     "hidden": [paths that must not exist once confined]}
+     "hidden": [paths that must not exist once confined], "seccomp": BPF PROGRAM (hex)}
 
 Steps, in order, each one required: drop to ``uid`` (bubblewrap started by root) unless a chroot
 follows; import what children may use; chroot into the empty ``chroot`` folder and drop to
@@ -21,7 +21,7 @@ import signal
 import socket
 
 from .. import protocol
-from ..policy import PR_SET_DUMPABLE, PR_SET_PDEATHSIG, syscall_filter
+from ..policy import PR_SET_DUMPABLE, PR_SET_PDEATHSIG, load_bpf
 
 #: What children may import, loaded here once (a chroot hides the disk from them afterwards).
 PRELOADED = ("numpy", "numpy.linalg", "numpy.random", "numpy.fft", "numpy.polynomial", "math", "cmath",
@@ -42,14 +42,13 @@ def drop_privileges(uid):
 
 
 def preload():
-    """Import what children use: numpy and the allowed modules, the child's own code, the seccomp bindings."""
+    """Import what children use: numpy and the allowed modules, the child's own code and its schema checker."""
     import importlib
 
     for name in PRELOADED:
         importlib.import_module(name)
     from . import jobs  # noqa: F401 - with it extract, notebook and fastjsonschema
     import fastjsonschema  # noqa: F401
-    import pyseccomp  # noqa: F401
 
 
 def check_denied(what, call):
@@ -88,7 +87,7 @@ def confine(config):
         if LIBC.prctl(option, value, 0, 0, 0) != 0:
             raise OSError(ctypes.get_errno(), f"prctl({option}, {value}) failed")
     done.append("not dumpable, killed with the grader")
-    syscall_filter().load()
+    load_bpf(bytes.fromhex(config["seccomp"]))
     done.append("seccomp filter (no sockets, SysV IPC, keyrings, ptrace, namespaces)")
     verify(config)
     return done

@@ -31,7 +31,7 @@ from pathlib import Path
 
 from ...paths import solutions_dir
 from ..inside.server import BOOT
-from ..policy import PR_SET_DUMPABLE
+from ..policy import PR_SET_DUMPABLE, bpf_program
 
 #: Fresh unprivileged uids for servers started by root: one per server (from a random start, so
 #: two graders at once rarely meet), so a submission cannot signal another's processes.
@@ -40,8 +40,8 @@ UID_BASE, UID_COUNT = 61000, 4000
 #: Environment variables passed through to the server (OpenBLAS needs these on some CPUs).
 PASSED_ENV = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
 
-#: Packages the server imports besides the standard library (numpy.libs: numpy's bundled libraries).
-SITE_PACKAGES = ("numpy", "fastjsonschema", "pyseccomp")
+#: Packages the server imports besides the standard library (and numpy.libs: numpy's bundled libraries).
+SITE_PACKAGES = ("numpy", "fastjsonschema")
 
 #: The grader's files the sandbox needs (relative to the folder holding the grading package).
 CHILD_FILES = ("grading/__init__.py", "grading/extract.py", "grading/notebook.py", "grading/sandbox/__init__.py",
@@ -114,7 +114,8 @@ def fresh_uid():
 
 
 def server_argv(config):
-    return [python_binary(), "-I", "-S", "-c", BOOT, json.dumps(config)]
+    """The server's command for ``config`` (see :mod:`grading.sandbox.inside.server`), with the seccomp filter."""
+    return [python_binary(), "-I", "-S", "-c", BOOT, json.dumps({**config, "seccomp": bpf_program().hex()})]
 
 
 def host_path():
@@ -163,8 +164,6 @@ class Bubblewrap:
         if libs.is_dir():
             binds.append((str(libs), f"{SANDBOX_SITE}/numpy.libs"))
         binds += [(str(lib_root() / f), f"{SANDBOX_LIB}/{f}") for f in CHILD_FILES]
-        if os.path.isfile("/etc/ld.so.cache"):  # for ctypes.util.find_library (libseccomp)
-            binds.append(("/etc/ld.so.cache", "/etc/ld.so.cache"))
         parents = sorted({str(p) for _, d in binds for p in Path(d).parents if str(p) != "/" and not within(str(p), trees)},
                          key=lambda p: p.count("/"))
         args = [a for p in parents for a in ("--perms", "0755", "--dir", p)]
