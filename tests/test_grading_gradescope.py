@@ -36,6 +36,10 @@ def test_zip_holds_setup_runner_pinned_requirements_grader_and_master(autograder
     assert not any("__pycache__" in n for n in names)
     assert all("==" in line for line in requirements) and any(line.startswith("numpy==") for line in requirements)
     assert modes["run_autograder"] & 0o111 and modes["setup.sh"] & 0o111
+    with zipfile.ZipFile(autograder_zip) as zf:
+        run, setup = zf.read("run_autograder").decode(), zf.read("setup.sh").decode()
+    assert '"$PYTHON" -I -c' in run and "PYTHONPATH" not in run and "bubblewrap libseccomp2" in setup
+    assert any(line.startswith("pyseccomp==") for line in requirements)
 
 
 def run_autograder(autograder_zip, root, submissions):

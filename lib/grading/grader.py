@@ -19,7 +19,7 @@ import unicodedata
 from .notebook import nbformat_schemas, printable, read_submission
 from .reference import expected_answers
 from .sandbox.outside import Inspection, Limits, ServerPool, Session, inspect_notebook, run_question
-from .sandbox.protocol import clip
+from .sandbox.protocol import NAME_CHARS, clip
 from .spec import exercise_ids, load_spec
 
 GROUPS = (("visible", "public cases"), ("after_published", "hidden cases"), ("hidden", "randomized hidden cases"))
@@ -91,7 +91,7 @@ def lookalike_note(names):
     for name in names[:3]:
         odd = [f"U+{ord(c):04X} {unicodedata.name(c, 'unnamed')}" for c in dict.fromkeys(name) if ord(c) > 127]
         if odd:
-            notes.append(f" {clip(name, 43)!r} is not plain ASCII ({', '.join(odd[:3])}): type the name with a plain keyboard.")
+            notes.append(f" {clip(name, NAME_CHARS + 3)!r} is not plain ASCII ({', '.join(odd[:3])}): type the name with a plain keyboard.")
     return "".join(notes)
 
 

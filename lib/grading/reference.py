@@ -10,19 +10,11 @@ import functools
 
 import numpy as np
 
+from .arguments import as_argument
 from .extract import extract
 from .notebook import code_cells, read_notebook
 from .paths import master_path
 from .spec import load_spec
-
-
-def as_argument(value):
-    """Case inputs are JSON-ready; lists become float arrays, as the child does for students.
-
-    >>> as_argument([1, 2]), as_argument(3)
-    (array([1., 2.]), 3)
-    """
-    return np.array(value, dtype=float) if isinstance(value, list) else value
 
 
 @functools.lru_cache(maxsize=None)

@@ -6,7 +6,8 @@ more cases, in confined child processes (:mod:`grading.grader`).
 
 import inspect
 
-from .reference import as_argument, expected_answers
+from .arguments import as_argument
+from .reference import expected_answers
 from .spec import load_spec
 
 

@@ -40,6 +40,8 @@ True
 
 import json
 
+from ..extract import SHOWN_PROBLEMS
+
 #: The exit code of a child that could not confine itself (EX_OSERR): it ran no submitted code.
 CONFINE_FAILED = 71
 
@@ -56,8 +58,7 @@ CELL_OVERHEAD = 64
 TEXT_CHARS = 600
 NAME_CHARS = 40
 
-#: How many problems (definition-time errors, skipped cells) and defined names a reply lists.
-SHOWN_PROBLEMS = 10
+#: How many defined names a reply lists (problems: extract.SHOWN_PROBLEMS, each kind).
 SHOWN_NAMES = 30
 
 #: The largest control message (they are a few dozen bytes).

@@ -23,6 +23,7 @@ import traceback
 
 import numpy as np
 
+from ...arguments import as_argument
 from ...extract import extract
 from ...notebook import code_cells, exercise_of, read_notebook_text
 from .. import protocol
@@ -113,11 +114,6 @@ def inspect(request, data):
             "name_count": len(names), "unusual": [protocol.clip(n, protocol.NAME_CHARS + 3) for n in unusual[:3]]}
 
 
-def argument(value):
-    """Inputs arrive as JSON; lists become float arrays, as the exercises promise (reference.as_argument)."""
-    return np.array(value, dtype=float) if isinstance(value, list) else value
-
-
 def real_part(value):
     """``value`` itself, or its real part if it is complex with every imaginary part zero; TypeError otherwise."""
     if not np.iscomplexobj(value):
@@ -172,7 +168,7 @@ def run(request):
     for args in request["cases"]:
         try:
             obj = namespace[target]
-            value = obj(*[argument(a) for a in args]) if request["kind"] == "function" else obj
+            value = obj(*[as_argument(a) for a in args]) if request["kind"] == "function" else obj
         except BaseException as exc:  # noqa: B036
             results.append({"error": describe(exc)})
             continue

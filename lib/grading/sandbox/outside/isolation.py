@@ -44,7 +44,7 @@ PASSED_ENV = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
 SITE_PACKAGES = ("numpy", "fastjsonschema")
 
 #: The grader's files the sandbox needs (relative to the folder holding the grading package).
-CHILD_FILES = ("grading/__init__.py", "grading/extract.py", "grading/notebook.py", "grading/sandbox/__init__.py",
+CHILD_FILES = ("grading/__init__.py", "grading/arguments.py", "grading/extract.py", "grading/notebook.py", "grading/sandbox/__init__.py",
                "grading/sandbox/protocol.py", "grading/sandbox/policy.py", "grading/sandbox/inside")
 
 #: Where the sandbox sees them (namespaces mode).
