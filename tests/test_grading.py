@@ -229,3 +229,12 @@ def test_a_child_that_kills_its_server_costs_only_its_own_question(pool):
         killed = run_question(session, ["import os, signal\ndef f():\n    os.kill(os.getppid(), signal.SIGKILL)\n    return 1"],
                               "f", "function", [[]])
         assert killed.failure and run_question(session, ["def f():\n    return 4"], "f", "function", [[]]).results == [{"value": 4.0}]
+
+
+def test_the_oom_killer_takes_the_sandbox_before_the_grader(pool):
+    server = pool.take()
+    try:
+        server.ready()
+        assert Path(f"/proc/{server.proc.pid}/oom_score_adj").read_text().strip() == "1000"
+    finally:
+        server.close()

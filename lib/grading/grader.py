@@ -146,19 +146,22 @@ def failed_everywhere(spec, message):
 
 
 def choose_exercise(given, named):
-    """(exercise id or None, how it was chosen or why none was): the caller's, else the metadata's.
+    """(exercise id or None, how it was chosen for the score line, a note): the caller's, else the metadata's.
 
     >>> choose_exercise(None, "ex01-rigid-bodies")
-    ('ex01-rigid-bodies', "the exercise the notebook's metadata names")
+    ('ex01-rigid-bodies', " (the exercise the notebook's metadata names)", '')
+    >>> choose_exercise("ex02-angular-velocity", "ex01-rigid-bodies")[2]
+    "note: the notebook's metadata names ex01-rigid-bodies, graded as ex02-angular-velocity"
     """
     if given:
-        return given, "" if named in (None, given) else f"note: the notebook's metadata names {clip(named, 80)}, graded as {given}"
+        note = "" if named in (None, given) else f"note: the notebook's metadata names {clip(named, 80)}, graded as {given}"
+        return given, "", note
     if named in exercise_ids():
-        return named, "the exercise the notebook's metadata names"
+        return named, " (the exercise the notebook's metadata names)", ""
     if named:
-        return None, (f"the notebook's metadata names {clip(named, 80)!r}, which is no exercise of this book; "
-                      "pass --exercise exNN-name to say which exercise this is")
-    return None, "the notebook metadata names no exercise; pass --exercise exNN-name to say which exercise this is"
+        return None, "", (f"the notebook's metadata names {clip(named, 80)!r}, which is no exercise of this book; "
+                          "pass --exercise exNN-name to say which exercise this is")
+    return None, "", "the notebook metadata names no exercise; pass --exercise exNN-name to say which exercise this is"
 
 
 def grade_notebook(path, exercise=None, limits=None, pool=None):
@@ -173,12 +176,12 @@ def grade_notebook(path, exercise=None, limits=None, pool=None):
     data, error = read_submission(path)
     with Session(pool) as session:
         inspection = Inspection(error=error) if error else inspect_notebook(session, data, all_targets(), schemas(), limits)
-        exercise, how = choose_exercise(exercise, inspection.exercise)
+        exercise, how, note = choose_exercise(exercise, inspection.exercise)
         if exercise is None:
-            return finish(start, [], 0.0, "\n".join(filter(None, [inspection.error, how])))
+            return finish(start, [], 0.0, "\n".join(filter(None, [inspection.error, note])))
         spec = load_spec(exercise)
-        graded_as = f" on {exercise} ({how})" if how and not how.startswith("note") else f" on {exercise}"
-        notes = [how] if how.startswith("note") else []
+        graded_as = f" on {exercise}{how}"
+        notes = [note] if note else []
         if inspection.error:
             return finish(start, failed_everywhere(spec, inspection.error), spec.max_score,
                           "\n".join(notes + [inspection.error]), graded_as)

@@ -6,6 +6,7 @@ Every wait has a deadline; a server that misses one is killed (with everything i
 import fcntl
 import os
 import select
+import shutil
 import signal
 import socket
 import subprocess
@@ -13,6 +14,10 @@ from dataclasses import dataclass
 
 from .. import protocol
 from .isolation import child_env
+
+#: Under memory pressure the kernel's OOM killer takes a sandbox's processes before the grader's
+#: (set by util-linux's choom, inherited by all they start).
+OOM_SCORE_ADJ = 1000
 
 #: Deadlines: for a server to confine itself and load numpy, for a child to start, after the wall limit.
 STARTUP_SECONDS = 120
@@ -57,8 +62,10 @@ class Server:
         self.start = isolation.start()
         ours, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
         self.stderr = memfd("grading-server-stderr")
+        choom = shutil.which("choom") or shutil.which("choom", path="/usr/bin:/bin")
+        argv = [choom, "-n", str(OOM_SCORE_ADJ), "--", *self.start.argv] if choom else self.start.argv
         try:
-            self.proc = subprocess.Popen(self.start.argv, stdin=theirs, stdout=subprocess.DEVNULL, stderr=self.stderr,
+            self.proc = subprocess.Popen(argv, stdin=theirs, stdout=subprocess.DEVNULL, stderr=self.stderr,
                                          env=child_env(), cwd="/", start_new_session=True, **self.start.popen)
         except OSError as exc:
             ours.close()
