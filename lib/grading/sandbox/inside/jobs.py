@@ -12,6 +12,7 @@ Two jobs (requests and replies: :mod:`grading.sandbox.protocol`):
 import ast
 import builtins
 import ctypes
+import fcntl
 import importlib.abc
 import json
 import linecache
@@ -203,12 +204,11 @@ def child(request_fd, reply_fd, devnull, server):
                 raise OSError("prctl(PR_SET_PDEATHSIG) failed")
             if os.getppid() != server:  # it died before that: nobody waits for this job
                 raise OSError("the server is gone")
-            for fd, target in ((request_fd, REQUEST_FD + 10), (reply_fd, REPLY_FD + 10)):
-                os.dup2(fd, target)
+            request_fd, reply_fd = (fcntl.fcntl(fd, fcntl.F_DUPFD, 100) for fd in (request_fd, reply_fd))
             for fd in (0, 1, 2):
                 os.dup2(devnull, fd)
-            os.dup2(REQUEST_FD + 10, REQUEST_FD)
-            os.dup2(REPLY_FD + 10, REPLY_FD)
+            os.dup2(request_fd, REQUEST_FD)
+            os.dup2(reply_fd, REPLY_FD)
             os.closerange(REPLY_FD + 1, resource.getrlimit(resource.RLIMIT_NOFILE)[0])
             request, data = protocol.split_request(read_all(REQUEST_FD))
             os.close(REQUEST_FD)
