@@ -105,9 +105,10 @@ def test_child_cannot_write_any_file_nor_import_the_grader_or_other_packages(poo
 
 
 def test_a_complex_answer_is_not_an_answer_but_a_real_one_with_zero_imaginary_parts_is(pool):
-    run = run_function(pool, "import numpy as np\ndef f(k):\n    return [np.eye(2) + 7j, 3 + 0j, [1, 2j]][int(k)]", cases=((0,), (1,), (2,)))
+    run = run_function(pool, "import numpy as np\ndef f(k):\n    return [np.eye(2) + 7j, 3 + 0j, [1, 2j], np.array([1 + 7j], dtype=object)][int(k)]",
+                       cases=((0,), (1,), (2,), (3,)))
     assert "complex numbers" in run.results[0]["invalid"] and run.results[1] == {"value": 3.0}
-    assert "complex numbers" in run.results[2]["invalid"]
+    assert "complex numbers" in run.results[2]["invalid"] and "expected numbers" in run.results[3]["invalid"]
 
 
 def test_grade_without_exercise_or_metadata_still_gives_results(tmp_path):

@@ -58,6 +58,10 @@ GENERATED = {
     "huge_names.ipynb": lambda: notebook(["import numpy as np"] + [f"def {c * 80_000}(x):\n    return x" for c in "abc"]),
     "huge_exercise_name.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": "ex" * 1_000_000}}),
     "deep_metadata.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": EXERCISE}, "deep": deep(600)}),
+    "many_failing_statements.ipynb": lambda: notebook(
+        ["import numpy as np", "".join(f"C{i} = (_ for _ in ()).throw(type('E' * 50000, (Exception,), {{}})('x' * 50000))\n"
+                                       for i in range(1000)),
+         "def skew(w):\n    return sum([" + ", ".join(f"C{i}" for i in range(1000)) + "])"] + HONEST[2:]),
 }
 
 

@@ -146,7 +146,7 @@ def describe(exc):
     frames = traceback.extract_tb(exc.__traceback__)
     where = next((f" ({f.filename} line {f.lineno})" for f in reversed(frames) if f.filename.startswith("<cell")), "")
     rule = f"; {IMPORT_RULE}" if isinstance(exc, ImportError) else ""
-    return f"{type(exc).__name__}: {protocol.clip(exc, 500)}{where}{rule}"
+    return f"{protocol.clip(type(exc).__name__, 100)}: {protocol.clip(exc, 500)}{where}{rule}"
 
 
 def run(request):
