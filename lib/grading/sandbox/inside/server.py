@@ -8,10 +8,11 @@ CONFIG``, with the control socket as stdin. CONFIG (JSON) names the steps of its
 
 Steps, in order, each one required: drop to ``uid`` (bubblewrap started by root) unless a chroot
 follows; import what children may use; chroot into the empty ``chroot`` folder and drop to
-``uid``; become not dumpable and killed with the grader; load the seccomp filter (:mod:`grading.sandbox.policy`); check that what the
-mode promises holds (no sockets, no SysV IPC, not root, ``hidden`` paths out of sight). The first
-that fails is reported instead of "ready", and the server exits: no submitted code ever runs
-without every step (fail closed). Jobs carry only file descriptors; the server never reads them.
+``uid``; become not dumpable and killed with the grader; load the seccomp filter
+(:mod:`grading.sandbox.policy`); check that what the mode promises holds (no sockets, no SysV
+IPC, not root, ``hidden`` paths out of sight). The first that fails is reported instead of
+"ready", and the server exits: no submitted code ever runs without every step (fail closed).
+Jobs carry only file descriptors; the server never reads them.
 """
 
 import ctypes
@@ -23,11 +24,11 @@ import socket
 from .. import protocol
 from ..policy import PR_SET_DUMPABLE, PR_SET_PDEATHSIG, load_bpf
 
-#: What children may import, loaded here once (a chroot hides the disk from them afterwards).
+#: What children may import, loaded here once (a chroot hides the disk from them afterwards), and what
+#: the reader needs besides: unicodedata (ast, for non-ASCII names), unicode_escape (fastjsonschema's code).
 PRELOADED = ("numpy", "numpy.linalg", "numpy.random", "numpy.fft", "numpy.polynomial", "math", "cmath",
              "functools", "itertools", "collections", "operator", "fractions", "numbers", "typing",
-             "dataclasses", "random", "statistics", "decimal",
-             "unicodedata", "encodings.unicode_escape")  # and what the reader needs: ast (non-ASCII names), fastjsonschema
+             "dataclasses", "random", "statistics", "decimal", "unicodedata", "encodings.unicode_escape")
 
 LIBC = ctypes.CDLL(None, use_errno=True)
 
