@@ -8,9 +8,11 @@ INSTALLED := $(VENV)/.installed
 MATHJAX := _mathjax/mathjax/es5/tex-chtml.js
 # Debian's Chromium and its driver, for the browser tests (tests/browser/)
 CHROMIUM := /usr/bin/chromium /usr/bin/chromedriver
+# Debian's TeX Live (XeLaTeX, latexmk) and fonts for the PDF edition; poppler-utils for its tests
+LATEX_PACKAGES := texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended texlive-xetex latexmk fonts-freefont-otf
 SUDO := $(shell test "$$(id -u)" -eq 0 || echo sudo)
 
-.PHONY: setup mathjax browser book test bench exercises clean
+.PHONY: setup mathjax browser latex poppler pdf html book test bench exercises clean
 
 setup: $(INSTALLED)
 
@@ -33,11 +35,31 @@ browser:
 	  $(SUDO) apt-get update && \
 	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium chromium-driver fonts-dejavu-core; }
 
-book: setup mathjax
-	$(BIN)/jupyter-book build . -W -n --keep-going
-	@echo "Book built: open $(CURDIR)/_build/html/index.html"
+latex:
+	@test -x /usr/bin/xelatex -a -x /usr/bin/latexmk -a -f /usr/share/fonts/opentype/freefont/FreeSerif.otf || { \
+	  $(SUDO) apt-get update && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $(LATEX_PACKAGES); }
 
-test: book browser
+poppler:
+	@test -x /usr/bin/pdftotext -a -x /usr/bin/pdftoppm || { \
+	  $(SUDO) apt-get update && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends poppler-utils; }
+
+# The PDF edition: _build/latex/rotations-in-robotics.pdf (executed notebooks shared with the HTML build)
+pdf: setup latex
+	$(BIN)/jupyter-book build . --builder pdflatex -W -n --keep-going
+	@echo "PDF built: $(CURDIR)/_build/latex/rotations-in-robotics.pdf"
+
+# The HTML edition alone; it offers the PDF (copied into _build/html) only if `make pdf` built one
+html: setup mathjax
+	$(BIN)/jupyter-book build . -W -n --keep-going
+	@echo "HTML built: open $(CURDIR)/_build/html/index.html"
+
+# Both editions: the PDF first, so that the HTML links and carries it
+book: pdf
+	$(MAKE) --no-print-directory html
+
+test: book browser poppler
 	$(BIN)/python -m pytest
 
 bench: setup mathjax

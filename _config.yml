@@ -30,6 +30,10 @@ html:
   use_edit_page_button: false
   home_page_in_navbar: true
 
+latex:
+  latex_documents:
+    targetname: rotations-in-robotics.tex
+
 launch_buttons:
   notebook_interface: classic
   binderhub_url: ""
@@ -38,10 +42,17 @@ launch_buttons:
 
 sphinx:
   # The book's own extensions, in _ext/: notebook_download adds the ".ipynb" entry to each
-  # chapter's download menu; parallel_execution runs the notebooks to execute one per core.
+  # chapter's download menu; parallel_execution runs the notebooks to execute one per core;
+  # bibliography labels the reference list as the text cites; latex_book, latex_proofs and
+  # animation_stills shape the PDF edition; pdf_download puts the PDF in every download menu.
   local_extensions:
     notebook_download: _ext
     parallel_execution: _ext
+    bibliography: _ext
+    latex_book: _ext
+    latex_proofs: _ext
+    animation_stills: _ext
+    pdf_download: _ext
   config:
     # The whole list (this key replaces Jupyter Book's default one): the default extensions
     # less sphinx_thebe, which points every page at a CDN, plus the book's own.
@@ -59,6 +70,11 @@ sphinx:
       - sphinxcontrib.bibtex
       - notebook_download
       - parallel_execution
+      - bibliography
+      - latex_book
+      - latex_proofs
+      - animation_stills
+      - pdf_download
     # Offline math: MathJax 3 from the built book. `make book` copies it into _mathjax/ (from the
     # django-static-mathjax package), which Sphinx copies to the root of the HTML; a relative
     # mathjax_path is taken relative to _static/, hence the "../".
@@ -68,7 +84,25 @@ sphinx:
     math_numfig: true
     math_eqref_format: "({number})"
     bibtex_reference_style: author_year
+    bibtex_default_style: author_year  # the list labelled as the text cites: _ext/bibliography.py
     nb_execution_show_tb: true
     # one output box for all the text a cell prints (stdout and stderr merged in order)
     nb_merge_streams: true
     suppress_warnings: []
+    # The PDF edition (`make pdf`: jupyter-book build --builder pdflatex, XeLaTeX). Chapters are
+    # not LaTeX parts and the book has its own table of contents (sphinx-jupyterbook-latex);
+    # _ext/latex_book.py numbers them as the HTML does. bbm.sty stands in for the 500 MB
+    # texlive-fonts-extra that jupyterBook.cls would need for it.
+    jblatex_captions_to_parts: false
+    jblatex_show_tocs: false
+    latex_domain_indices: false
+    latex_additional_files: [_ext/latex/bbm.sty, _ext/latex/rotationsbook.sty]
+    latex_elements:
+      papersize: a4paper
+      pointsize: 11pt
+      # DejaVu Sans Mono has the code's Unicode (ᵀ, θ, ω) that FreeMono lacks
+      fontpkg: |
+        \setmainfont{FreeSerif}[Extension=.otf, UprightFont=*, ItalicFont=*Italic, BoldFont=*Bold, BoldItalicFont=*BoldItalic]
+        \setsansfont{FreeSans}[Extension=.otf, UprightFont=*, ItalicFont=*Oblique, BoldFont=*Bold, BoldItalicFont=*BoldOblique]
+        \setmonofont{DejaVuSansMono}[Extension=.ttf, UprightFont=*, ItalicFont=*-Oblique, BoldFont=*-Bold, BoldItalicFont=*-BoldOblique, Scale=MatchLowercase]
+      preamble: \usepackage{rotationsbook}
