@@ -3,8 +3,12 @@
 Each function draws on a given 3D Axes and returns what it drew, so chapters stay short.
 """
 
+import base64
+import html as html_text
+import io
 import re
 
+import matplotlib.image
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -104,14 +108,15 @@ def animation_html(animation, name):
     matplotlib names the player's elements with a random id; here it becomes ``name`` (letters,
     digits, underscores), so the same animation always gives the same page. matplotlib also links
     a Font Awesome stylesheet from a CDN for the player's icons; it is dropped, since the book's
-    theme ships Font Awesome and a page must load nothing from the network.
+    theme ships Font Awesome and a page must load nothing from the network. The frame slider gets
+    a name for screen readers (the buttons have theirs from matplotlib).
 
     >>> from matplotlib.animation import FuncAnimation
     >>> fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
     >>> anim = FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=2)
     >>> html = animation_html(anim, "demo")
-    >>> "animdemo" in html, html == animation_html(anim, "demo"), "https://" in html
-    (True, True, False)
+    >>> "animdemo" in html, html == animation_html(anim, "demo"), "https://" in html, 'aria-label="Frame"' in html
+    (True, True, False, True)
     >>> plt.close(fig)
     >>> animation_html(anim, "not valid")
     Traceback (most recent call last):
@@ -124,7 +129,106 @@ def animation_html(animation, name):
     html = re.sub(r'<link rel="stylesheet"\s+href="https://[^"]*font-awesome[^"]*">', "", html)
     for random_id in set(re.findall(r"_anim_img([0-9a-f]{32})", html)):
         html = html.replace(random_id, name)
-    return html
+    return html.replace('type="range" class="anim-slider"', 'type="range" class="anim-slider" aria-label="Frame"', 1)
+
+
+# one frame of matplotlib's player: frames[i] = "data:image/png;base64,<base64, lines ending in a backslash>"
+PLAYER_FRAME = re.compile(r'frames\[(\d+)\] = "data:image/png;base64,([^"]*)"')
+
+
+def player_frames(html):
+    """The frames of the player ``animation_html`` made, as RGBA arrays in playing order.
+
+    >>> from matplotlib.animation import FuncAnimation
+    >>> fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
+    >>> frames = player_frames(animation_html(FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=3), "demo"))
+    >>> len(frames), frames[0].shape
+    (3, (20, 20, 4))
+    >>> plt.close(fig)
+    """
+    found = sorted((int(index), data) for index, data in PLAYER_FRAME.findall(html))
+    if not found or [index for index, _ in found] != list(range(len(found))):
+        raise ValueError("html must be an animation player made by animation_html (PNG frames); found no frames")
+    return [matplotlib.image.imread(io.BytesIO(base64.b64decode(re.sub(r"[\\\s]", "", data))), format="png")
+            for _, data in found]
+
+
+def still_png(frames, chosen, columns=None, gap=8):
+    """The frames numbered ``chosen`` (from 0), side by side in rows of ``columns``, as PNG bytes.
+
+    >>> frames = [np.full((2, 3, 4), k / 2) for k in range(3)]
+    >>> matplotlib.image.imread(io.BytesIO(still_png(frames, [0, 2], gap=1))).shape
+    (2, 7, 4)
+    >>> still_png(frames, [3])
+    Traceback (most recent call last):
+    ...
+    ValueError: stills must be frame numbers from 0 to 2 (the animation has 3 frames); got [3]
+    """
+    chosen = list(chosen)
+    if not chosen or any(not isinstance(k, (int, np.integer)) or not 0 <= k < len(frames) for k in chosen):
+        raise ValueError(f"stills must be frame numbers from 0 to {len(frames) - 1} "
+                         f"(the animation has {len(frames)} frames); got {chosen}")
+    columns = columns or len(chosen)
+    height, width, depth = frames[0].shape
+    rows = -(-len(chosen) // columns)
+    sheet = np.ones((rows * height + (rows - 1) * gap, columns * width + (columns - 1) * gap, depth))
+    for place, k in enumerate(chosen):
+        top, left = (place // columns) * (height + gap), (place % columns) * (width + gap)
+        sheet[top:top + height, left:left + width] = frames[k]
+    buffer = io.BytesIO()
+    matplotlib.image.imsave(buffer, sheet, format="png")
+    return buffer.getvalue()
+
+
+def numbered_list(numbers):
+    """'1', '1 and 5', '1, 5 and 10'.
+
+    >>> numbered_list([1]), numbered_list([1, 5]), numbered_list([1, 5, 10])
+    ('1', '1 and 5', '1, 5 and 10')
+    """
+    words = [str(n) for n in numbers]
+    return words[0] if len(words) == 1 else ", ".join(words[:-1]) + " and " + words[-1]
+
+
+class AnimationOutput:
+    """An animation as a notebook output: the player for the HTML edition, a still for the PDF.
+
+    The output is a MIME bundle: ``text/html`` (the player of ``animation_html``, its image
+    described by ``alt`` for screen readers), ``image/png`` (the frames numbered ``stills``, from
+    0, in rows of ``columns``), which the PDF and every static view of the notebook show, and
+    ``text/plain``, the still's caption, which the PDF prints under it.
+
+    >>> from matplotlib.animation import FuncAnimation
+    >>> fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
+    >>> html = animation_html(FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=3), "demo")
+    >>> plt.close(fig)
+    >>> bundle = AnimationOutput(html, alt="A growing axis.", stills=[0, 2])._repr_mimebundle_()
+    >>> sorted(bundle), 'alt="A growing axis."' in bundle["text/html"]
+    (['image/png', 'text/html', 'text/plain'], True)
+    >>> bundle["text/plain"]
+    'A growing axis. Shown: frames 1 and 3 of 3; the animation plays in the HTML edition.'
+    >>> AnimationOutput(html, alt="A growing axis.", stills=1).text
+    'A growing axis. Shown: frame 2 of 3; the animation plays in the HTML edition.'
+    >>> AnimationOutput(html, alt=" ")
+    Traceback (most recent call last):
+    ...
+    ValueError: alt must say what the animation shows (a sentence for screen readers); got ' '
+    """
+
+    def __init__(self, html, alt, stills=(0,), columns=None):
+        if not isinstance(alt, str) or not alt.strip():
+            raise ValueError(f"alt must say what the animation shows (a sentence for screen readers); got {alt!r}")
+        stills = [stills] if isinstance(stills, (int, np.integer)) else list(stills)
+        frames = player_frames(html)
+        self.png = still_png(frames, stills, columns)
+        self.html = re.sub(r'<img id="(_anim_img\w+)">', lambda img: f'<img id="{img[1]}" alt="{html_text.escape(alt)}">',
+                           html, count=1)
+        shown = f"frame{'s' if len(stills) > 1 else ''} {numbered_list([k + 1 for k in stills])} of {len(frames)}"
+        self.text = (f"{alt.strip()} Shown: {shown}; "
+                     "the animation plays in the HTML edition.")
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        return {"text/html": self.html, "image/png": base64.b64encode(self.png).decode("ascii"), "text/plain": self.text}
 
 
 def clear_drawings(ax):
