@@ -44,7 +44,8 @@ sphinx:
   # The book's own extensions, in _ext/: notebook_download adds the ".ipynb" entry to each
   # chapter's download menu; parallel_execution runs the notebooks to execute one per core;
   # bibliography labels the reference list as the text cites; latex_book, latex_proofs and
-  # animation_stills shape the PDF edition; pdf_download puts the PDF in every download menu.
+  # animation_stills shape the PDF edition; pdf_download puts the PDF in every download menu;
+  # html_accessibility mends what the theme misses for screen readers, keyboards and zoom.
   local_extensions:
     notebook_download: _ext
     parallel_execution: _ext
@@ -53,6 +54,7 @@ sphinx:
     latex_proofs: _ext
     animation_stills: _ext
     pdf_download: _ext
+    html_accessibility: _ext
   config:
     # The whole list (this key replaces Jupyter Book's default one): the default extensions
     # less sphinx_thebe, which points every page at a CDN, plus the book's own.
@@ -75,11 +77,18 @@ sphinx:
       - latex_proofs
       - animation_stills
       - pdf_download
+      - html_accessibility
     # Offline math: MathJax 3 from the built book. `make book` copies it into _mathjax/ (from the
     # django-static-mathjax package), which Sphinx copies to the root of the HTML; a relative
     # mathjax_path is taken relative to _static/, hence the "../".
     html_extra_path: [_mathjax]
     mathjax_path: ../mathjax/es5/tex-chtml.js
+    # MathML for screen readers beside every typeset formula (MathJax's assistive MathML)
+    mathjax3_config:
+      options:
+        menuOptions:
+          settings:
+            assistiveMml: true
     numfig: true
     math_numfig: true
     math_eqref_format: "({number})"
@@ -100,6 +109,8 @@ sphinx:
     latex_elements:
       papersize: a4paper
       pointsize: 11pt
+      # one-sided, chapters on any page: no blank pages for a reader on a screen or tablet
+      extraclassoptions: oneside,openany
       # DejaVu Sans Mono has the code's Unicode (ᵀ, θ, ω) that FreeMono lacks
       fontpkg: |
         \setmainfont{FreeSerif}[Extension=.otf, UprightFont=*, ItalicFont=*Italic, BoldFont=*Bold, BoldItalicFont=*BoldItalic]

@@ -8,6 +8,8 @@
   ``BibliographyTransform``), which left the Bibliography chapter an empty page. Here the list
   goes back to where the ``{bibliography}`` directive put it, and ``sphinxthebibliography``
   (``_ext/latex/rotationsbook.sty``) no longer opens a chapter of its own.
+- In the HTML the entries of the reference list are list items for screen readers (docutils
+  gives them the deprecated role ``doc-biblioentry``, not allowed inside a ``role="list"``).
 """
 
 from types import SimpleNamespace
@@ -18,6 +20,7 @@ from pybtex.style.formatting.plain import Style as PlainStyle
 from pybtex.style.labels import BaseLabelStyle
 from sphinx.builders.latex.nodes import thebibliography
 from sphinx.transforms.post_transforms import SphinxPostTransform
+from sphinx.writers.html5 import HTML5Translator
 from sphinxcontrib.bibtex.style.referencing import PersonStyle
 from sphinxcontrib.bibtex.style.template import join, year
 
@@ -81,7 +84,13 @@ class ReturnBibliographies(SphinxPostTransform):
             place.replace_self([here] if here.children else [])
 
 
+def visit_citation_as_list_item(translator, node):
+    HTML5Translator.visit_citation(translator, node)
+    translator.body[-1] = translator.body[-1].replace('role="doc-biblioentry"', 'role="listitem"')
+
+
 def setup(app):
+    app.add_node(nodes.citation, override=True, html=(visit_citation_as_list_item, HTML5Translator.depart_citation))
     pybtex.plugin.register_plugin("pybtex.style.labels", "author_year", AuthorYearLabelStyle, force=True)
     pybtex.plugin.register_plugin("pybtex.style.formatting", "author_year", AuthorYearStyle, force=True)
     app.add_post_transform(MarkBibliographyPlaces)

@@ -9,7 +9,6 @@ import base64
 import functools
 import http.server
 import json
-import os
 import shutil
 import tempfile
 import threading
@@ -17,35 +16,15 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
-import yaml
 
-ROOT = Path(__file__).resolve().parents[2]
-BOOK = Path(os.environ.get("BOOK_HTML", ROOT / "_build" / "html")).resolve()
+from tests.book import HTML as BOOK
+from tests.book import ROOT, toc_documents
+
 ARTIFACTS = ROOT / "artifacts" / "screenshots"
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMEDRIVER = Path("/usr/bin/chromedriver")
 WINDOW = (1280, 900)
 LONGEST_SCREENSHOT = 8000  # px: full-page screenshots are cut there
-
-
-def toc_documents(toc_path=ROOT / "_toc.yml"):
-    """The documents of the table of contents, in reading order (root first, then every file).
-
-    >>> toc_documents()[0]
-    'intro'
-    """
-    toc = yaml.safe_load(toc_path.read_text(encoding="utf-8"))
-    documents = [toc["root"]]
-
-    def walk(entries):
-        for entry in entries or []:
-            if "file" in entry:
-                documents.append(entry["file"].removesuffix(".md").removesuffix(".ipynb"))
-            walk(entry.get("sections"))
-
-    for part in toc.get("parts", [{"chapters": toc.get("chapters")}]):
-        walk(part.get("chapters"))
-    return documents
 
 
 PAGES = [f"{document}.html" for document in toc_documents()]
