@@ -62,7 +62,7 @@ book: pdf
 test: book browser poppler
 	$(BIN)/python -m pytest
 
-bench: setup mathjax
+bench: setup mathjax latex
 	$(BIN)/python -m bench
 
 exercises: setup

@@ -4,7 +4,8 @@
 ``<build>/latex/<latex target>.pdf``. When it is there, the HTML build copies it to the root of
 the HTML output (so the link works offline and from any static server) and puts it in each page's
 download menu, in place of the theme's "print this page to PDF". Without a built PDF (``make
-html`` alone) the pages offer none, and the build says so.
+html`` alone) the pages offer none, and the build says so; when the PDF comes or goes, every page
+is written again.
 """
 
 import shutil
@@ -61,6 +62,17 @@ def offer_pdf(app, pagename, templatename, context, doctree):
             button["buttons"] = entries + [book_pdf_entry(url)]
 
 
+def pages_to_rewrite(app, env, added, changed, removed):
+    """Every page, when a PDF appeared or vanished since the last HTML build (their menus change)."""
+    if app.builder.format != "html":
+        return []
+    offered = built_pdf(app.outdir, pdf_name(app.config)) is not None
+    if getattr(env, "book_pdf_offered", None) == offered:
+        return []
+    env.book_pdf_offered = offered
+    return sorted(env.found_docs)
+
+
 def copy_pdf(app, exception):
     if exception is not None or app.builder.format != "html":
         return
@@ -71,6 +83,7 @@ def copy_pdf(app, exception):
 
 def setup(app):
     # after sphinx-book-theme has made its header buttons (priority 501)
+    app.connect("env-get-outdated", pages_to_rewrite)
     app.connect("html-page-context", offer_pdf, priority=502)
     app.connect("build-finished", copy_pdf)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

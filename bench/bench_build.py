@@ -1,10 +1,14 @@
-"""Build speed of the book: a clean build that executes every notebook, then a rebuild with nothing changed.
+"""Build speed of the book's two editions, into a temporary --path-output (so _build/ is left alone).
 
-Both are the `make book` command (`jupyter-book build . -W -n --keep-going`), into a temporary
---path-output so that _build/ is left alone. Targets on a 2-core machine: under 90 s and under 10 s.
+HTML (`make html`: jupyter-book build . -W -n --keep-going): a clean build that executes every
+notebook, then a rebuild with nothing changed; targets on a 2-core machine under 90 s and 10 s.
+PDF (`make pdf`: the same with --builder pdflatex), with the notebooks' results in the cache the
+HTML build filled: once with a fresh Sphinx environment (every page read again, as after an edit
+of each chapter) and once with nothing changed; targets under 120 s and 60 s.
 """
 
 import resource
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -13,7 +17,12 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 JUPYTER_BOOK = Path(sys.executable).parent / "jupyter-book"
-TARGETS = {"clean build, every notebook executed": 90.0, "rebuild, nothing changed": 10.0}
+TARGETS = {
+    "HTML, clean build, every notebook executed": 90.0,
+    "HTML, rebuild, nothing changed": 10.0,
+    "PDF, notebooks cached, every page read": 120.0,
+    "PDF, rebuild, nothing changed": 60.0,
+}
 
 
 def children_cpu_seconds():
@@ -21,13 +30,13 @@ def children_cpu_seconds():
     return usage.ru_utime + usage.ru_stime
 
 
-def build(path_output):
+def build(path_output, *options):
     """(wall, CPU) seconds of one `jupyter-book build` of the book into `path_output`; fails loudly on a failed build.
 
     CPU counts the build and the kernels it ran: on a machine shared with other work, wall time
     grows while CPU time stays.
     """
-    command = [str(JUPYTER_BOOK), "build", str(ROOT), "-W", "-n", "--keep-going", "--path-output", str(path_output)]
+    command = [str(JUPYTER_BOOK), "build", str(ROOT), "-W", "-n", "--keep-going", "--path-output", str(path_output), *options]
     cpu, start = children_cpu_seconds(), time.perf_counter()
     result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True)
     wall = time.perf_counter() - start
@@ -49,10 +58,14 @@ def main():
         clean = build(path_output)
         notebooks = executed_notebooks(path_output)
         rebuild = build(path_output)
-    print(f"{len(notebooks)} notebooks executed: {', '.join(p.stem for p in notebooks)}")
-    for (what, target), (wall, cpu) in zip(TARGETS.items(), (clean, rebuild)):
+        shutil.rmtree(Path(path_output) / "_build" / ".doctrees")  # the notebooks stay in .jupyter_cache
+        pdf = build(path_output, "--builder", "pdflatex")
+        pdf_rebuild = build(path_output, "--builder", "pdflatex")
+        pdfs = sorted((Path(path_output) / "_build" / "latex").glob("*.pdf"))
+    print(f"{len(notebooks)} notebooks executed: {', '.join(p.stem for p in notebooks)}; PDF: {', '.join(p.name for p in pdfs)}")
+    for (what, target), (wall, cpu) in zip(TARGETS.items(), (clean, rebuild, pdf, pdf_rebuild)):
         verdict = "within" if wall < target else "OVER"
-        print(f"{what:40s} {wall:6.1f} s wall, {cpu:6.1f} s CPU   (target < {target:.0f} s wall: {verdict})")
+        print(f"{what:42s} {wall:6.1f} s wall, {cpu:6.1f} s CPU   (target < {target:.0f} s wall: {verdict})")
 
 
 if __name__ == "__main__":

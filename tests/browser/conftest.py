@@ -134,6 +134,12 @@ const report = (startup) => {
     untypeset: elements.filter(e => !e.querySelector('mjx-container')).map(e => e.textContent.trim().slice(0, 80)),
     errors: [...document.querySelectorAll('mjx-merror, [data-mjx-error]')].map(
         e => e.getAttribute('data-mjx-error') || e.textContent.slice(0, 80)),
+    // what a screen reader gets: the MathML MathJax puts beside each (aria-hidden) rendering
+    unspoken: [...document.querySelectorAll('mjx-container')].filter(c => {
+      const mathml = c.querySelector(':scope > mjx-assistive-mml > math');
+      const drawn = c.querySelector(':scope > mjx-math');
+      return !mathml || !mathml.textContent.trim() || !drawn || drawn.getAttribute('aria-hidden') !== 'true';
+    }).length,
     text: copy.textContent,
   });
 };
@@ -147,7 +153,8 @@ const done = arguments[arguments.length - 1];
 const images = [...document.images];
 images.forEach(img => { img.loading = 'eager'; });
 Promise.all(images.map(img => img.decode().catch(() => null))).then(() => done(images.map(img => ({
-  src: img.currentSrc || img.src, complete: img.complete, width: img.naturalWidth}))));
+  src: img.currentSrc || img.src, complete: img.complete, width: img.naturalWidth,
+  alt: img.getAttribute('alt'), inArticle: !!img.closest('article.bd-article')}))));
 """
 
 LINKS = """
@@ -187,14 +194,14 @@ def drain_logs(browser):
     return console, requests
 
 
-def screenshot(browser, path):
-    """A full-page PNG of the current page (cut at LONGEST_SCREENSHOT px)."""
+def screenshot(browser, path, width=WINDOW[0]):
+    """A full-page PNG of the current page, ``width`` CSS pixels wide (cut at LONGEST_SCREENSHOT px high)."""
     path.parent.mkdir(parents=True, exist_ok=True)
     height = min(LONGEST_SCREENSHOT, browser.execute_script("return document.documentElement.scrollHeight"))
     shot = browser.execute_cdp_cmd(
         "Page.captureScreenshot",
         {"format": "png", "captureBeyondViewport": True,
-         "clip": {"x": 0, "y": 0, "width": WINDOW[0], "height": height, "scale": 1}},
+         "clip": {"x": 0, "y": 0, "width": width, "height": height, "scale": 1}},
     )
     path.write_bytes(base64.b64decode(shot["data"]))
 
@@ -251,6 +258,46 @@ def themed(driver, site, visit):
 
     yield open_page
     set_theme(driver, "light")
+
+
+@pytest.fixture
+def zoomed(driver, visit):
+    """zoomed(page): open a page as the window shows it at 200% zoom (half as many CSS pixels, each
+    two device pixels wide), typeset and screenshot it; the zoom ends with the test."""
+
+    def open_page(page):
+        url = visit(page).url
+        width, height = WINDOW[0] // 2, WINDOW[1] // 2
+        driver.execute_cdp_cmd("Emulation.setDeviceMetricsOverride",
+                               {"width": width, "height": height, "deviceScaleFactor": 2, "mobile": False})
+        driver.get(url)
+        driver.execute_async_script(MATH_STATE)
+        screenshot(driver, ARTIFACTS / screenshot_name(page, "zoom200"), width=width)
+
+    yield open_page
+    driver.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+
+
+# Violations below "serious" that the axe-core audit found: (page, theme, violation), listed at the end.
+ACCESSIBILITY_NOTES = []
+
+
+@pytest.fixture(scope="session")
+def accessibility_notes():
+    """The list in which the audit leaves its findings below "serious" for the run's summary."""
+    return ACCESSIBILITY_NOTES
+
+
+def pytest_terminal_summary(terminalreporter):
+    """List what the accessibility audit found below "serious" (those fail the test themselves)."""
+    if not ACCESSIBILITY_NOTES and not terminalreporter.stats.get("passed"):
+        return
+    terminalreporter.section("accessibility: axe-core findings below 'serious'")
+    if not ACCESSIBILITY_NOTES:
+        terminalreporter.line("none")
+    for page, theme, violation in ACCESSIBILITY_NOTES:
+        terminalreporter.line(f"{page} ({theme}): {violation['impact']} {violation['id']}: {violation['help']} "
+                              f"({violation['count']} elements, e.g. {violation['targets'][:2]})")
 
 
 def pytest_generate_tests(metafunc):

@@ -18,6 +18,8 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.support import expected_conditions
 from selenium.webdriver.support.ui import WebDriverWait
 
+from tests.book import PDF, PDF_NAME
+
 ROOT = Path(__file__).resolve().parents[2]
 
 # Raw TeX left in the visible text (outside code): a formula MathJax did not typeset.
@@ -224,6 +226,14 @@ def test_chapter_downloads_as_a_notebook(visit, driver, chapter):
     assert notebook.metadata.kernelspec.name == "python3"
     if record.article["outputs"]:
         assert any(cell.get("outputs") for cell in notebook.cells), f"{href}: the page shows outputs, the notebook none"
+
+
+def test_every_page_offers_the_book_as_a_pdf(visit, page):
+    offered = [link["href"] for link in visit(page).links
+               if link["download"] and urlsplit(link["href"]).path.endswith("/" + PDF_NAME)]
+    assert offered, f"{page}: the download menu offers no {PDF_NAME} (was `make pdf` run before the HTML build?)"
+    status, _, body = fetch(offered[0])
+    assert status == 200 and body == PDF.read_bytes(), f"{offered[0]}: not the PDF that `make pdf` built, {PDF}"
 
 
 def test_exercise_notebooks_download_from_the_running_exercises_page(visit):
