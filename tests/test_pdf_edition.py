@@ -13,6 +13,7 @@ from pathlib import Path
 
 import bs4
 import pytest
+from rigidbody.plot import STILL_NOTE
 
 from tests.book import CONFIG, HTML, PDF, PDF_NAME, toc_documents
 POPPLER = ("/usr/bin/pdftotext", "/usr/bin/pdftoppm", "/usr/bin/pdfinfo")
@@ -92,10 +93,18 @@ class HtmlPage:
 
     @cached_property
     def boxes(self):
-        """The numbered titles of the proposition and exercise boxes ("Proposition 2.1", "Exercise 1.2")."""
-        titles = [" ".join(title.get_text(" ").split()) for title in self.article.select(
-            "div.proof > p.admonition-title, div.exercise > p.admonition-title")]
-        return [match.group(0) for title in titles for match in [BOX.match(title)] if match]
+        """{id: numbered title} of the proposition and exercise boxes ("prop-adjoint-skew": "Proposition 2.1")."""
+        found = {}
+        for box in self.article.select("div.proof[id], div.exercise[id]"):
+            title = box.find("p", class_="admonition-title", recursive=False)
+            match = BOX.match(" ".join(title.get_text(" ").split())) if title else None
+            if match:
+                found[box["id"]] = match.group(0)
+        return found
+
+    @cached_property
+    def animations(self):
+        return len(self.article.select("div.animation"))
 
     @cached_property
     def words(self):
@@ -212,14 +221,28 @@ def test_figure_captions_carry_the_html_numbers(html, text):
                 f"{page.document}#{id}: no 'Fig. {number}: {' '.join(opening)}' in the PDF")
 
 
-def test_proposition_and_exercise_boxes_carry_the_html_numbers(html, text):
-    expected = {title for page in html for title in page.boxes}
+def test_proposition_and_exercise_boxes_carry_the_html_numbers(html, text, latex_numbers):
+    expected = {title for page in html for title in page.boxes.values()}
     assert expected, "no numbered proposition or exercise box in the HTML edition"
     printed = {match.group(0) for match in BOX.finditer(text)}
     assert expected - printed == set(), "boxes of the HTML edition whose title the PDF never prints"
     # (numbers with a dot: "Exercise 13" is the table of contents' section "Exercise", page 13)
     unknown = {title for title in printed - expected if "." in title}
     assert unknown == set(), "box numbers in the PDF that the HTML edition does not have"
+    for page in html:
+        for id, title in page.boxes.items():  # sphinx-proof labels "<document>:<id>", sphinx-exercise "exercise:<id>"
+            section = latex_numbers.get(f"{page.document}:{id}".lower()) or latex_numbers.get(f"exercise:{id}".lower())
+            assert section is not None, f"{page.document}#{id}: no LaTeX label for the box {title}"
+            assert section.split(".")[0] == page.chapter, (
+                f"{page.document}#{id}: the box {title} stands in section {section} of the PDF, "
+                f"not in chapter {page.chapter}")
+
+
+def test_each_animation_is_printed_as_a_captioned_still(html, text):
+    players = sum(page.animations for page in html)
+    assert players, "no animation player in the HTML edition"
+    assert text.count(STILL_NOTE) == players, (
+        f"{players} animations in the HTML edition, {text.count(STILL_NOTE)} captioned stills in the PDF")
 
 
 def test_nothing_unresolved_or_left_as_a_python_repr(pdf, text):

@@ -16,6 +16,7 @@ from ._validate import as_matrices, as_vectors
 from .exponential import exp3, unit_axis
 
 AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
+STILL_NOTE = "the animation plays in the HTML edition."  # ends the caption of an animation's still
 
 
 def axes3d(ax=None, limit=1.2, title=None):
@@ -224,8 +225,7 @@ class AnimationOutput:
         self.html = re.sub(r'<img id="(_anim_img\w+)">', lambda img: f'<img id="{img[1]}" alt="{html_text.escape(alt)}">',
                            html, count=1)
         shown = f"frame{'s' if len(stills) > 1 else ''} {numbered_list([k + 1 for k in stills])} of {len(frames)}"
-        self.text = (f"{alt.strip()} Shown: {shown}; "
-                     "the animation plays in the HTML edition.")
+        self.text = f"{alt.strip()} Shown: {shown}; {STILL_NOTE}"
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         return {"text/html": self.html, "image/png": base64.b64encode(self.png).decode("ascii"), "text/plain": self.text}
