@@ -45,8 +45,9 @@ poppler:
 	  $(SUDO) apt-get update && \
 	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends poppler-utils; }
 
-# The PDF edition: _build/latex/rotations-in-robotics.pdf (executed notebooks shared with the HTML build)
-pdf: setup latex
+# The PDF edition: _build/latex/rotations-in-robotics.pdf (executed notebooks shared with the HTML
+# build; MathJax too, since the shared configuration names _mathjax/ as an HTML extra path)
+pdf: setup mathjax latex
 	$(BIN)/jupyter-book build . --builder pdflatex -W -n --keep-going
 	@echo "PDF built: $(CURDIR)/_build/latex/rotations-in-robotics.pdf"
 
