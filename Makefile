@@ -8,9 +8,11 @@ INSTALLED := $(VENV)/.installed
 MATHJAX := _mathjax/mathjax/es5/tex-chtml.js
 # Debian's Chromium and its driver, for the browser tests (tests/browser/)
 CHROMIUM := /usr/bin/chromium /usr/bin/chromedriver
+# Debian's TeX Live (XeLaTeX, latexmk) and fonts for the PDF edition; poppler-utils for its tests
+LATEX_PACKAGES := texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended texlive-xetex latexmk fonts-freefont-otf
 SUDO := $(shell test "$$(id -u)" -eq 0 || echo sudo)
 
-.PHONY: setup mathjax browser sandbox book lint test bench exercises clean
+.PHONY: setup mathjax browser sandbox latex poppler pdf html book lint test bench exercises clean
 
 setup: $(INSTALLED)
 
@@ -40,18 +42,39 @@ sandbox:
 	  $(SUDO) apt-get update && \
 	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q bubblewrap libcap2-bin libseccomp2 util-linux; }
 
-book: setup mathjax
+latex:
+	@test -x /usr/bin/xelatex -a -x /usr/bin/latexmk -a -f /usr/share/fonts/opentype/freefont/FreeSerif.otf || { \
+	  $(SUDO) apt-get update && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $(LATEX_PACKAGES); }
+
+poppler:
+	@test -x /usr/bin/pdftotext -a -x /usr/bin/pdftoppm || { \
+	  $(SUDO) apt-get update && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends poppler-utils; }
+
+# The PDF edition: _build/latex/rotations-in-robotics.pdf (executed notebooks shared with the HTML
+# build; MathJax too, since the shared configuration names _mathjax/ as an HTML extra path)
+pdf: setup mathjax latex
+	$(BIN)/jupyter-book build . --builder pdflatex -W -n --keep-going
+	@echo "PDF built: $(CURDIR)/_build/latex/rotations-in-robotics.pdf"
+
+# The HTML edition alone; it offers the PDF (copied into _build/html) only if `make pdf` built one
+html: setup mathjax
 	$(BIN)/jupyter-book build . -W -n --keep-going
-	@echo "Book built: open $(CURDIR)/_build/html/index.html"
+	@echo "HTML built: open $(CURDIR)/_build/html/index.html"
+
+# Both editions: the PDF first, so that the HTML links and carries it
+book: pdf
+	$(MAKE) --no-print-directory html
 
 # ruff, pinned in requirements.txt, configured in ruff.toml
 lint: setup
 	$(BIN)/ruff check lib tests bench _ext conftest.py
 
-test: lint book browser sandbox
+test: lint book browser poppler sandbox
 	$(BIN)/python -m pytest
 
-bench: setup mathjax sandbox
+bench: setup mathjax latex sandbox
 	$(BIN)/python -m bench
 
 exercises: setup
