@@ -1,13 +1,15 @@
-"""Edits of a display equation's TeX: single-edit mutants (typos a tie must catch) and rewrites
+r"""Edits of a display equation's TeX: single-edit mutants (typos a tie must catch) and rewrites
 that keep the meaning (which a tie must accept).
 
-Mutants, one edit each: a sign flipped; a number changed (the coefficient); a subscript changed
+Mutants, one edit each (never inside an annotation such as ``\in SO(3)``, which a tie does not
+compare): a sign flipped; a number changed (the coefficient); a subscript changed
 (an index, a frame); ``\\sin`` and ``\\cos`` (or ``c_\\theta`` and ``s_\\theta``) swapped; a
 transpose or an inverse dropped. Rewrites: the sides of a relation in the other order; the first
 two terms of a sum swapped; a leading number of a term moved to its end; spacing (``\\,``, ``\\;``)
 put between the parts of every term and around every sign.
 """
 
+import re
 from dataclasses import dataclass
 
 from rigidbody.tex import Chain, Factor, Name, Num, Sum, Term, parse_equation, tokens
@@ -67,7 +69,7 @@ def mutants(tex):
     """Every single-edit mutant of ``tex`` (a display that parses)."""
     equation = parse_equation(tex)
     spans = subscript_spans(equation)
-    toks = tokens(tex)
+    toks = [t for t in tokens(tex) if not _inside(t.start_pos, equation.annotations)]  # annotations are not compared
     found = []
 
     def add(kind, start, end, new):
@@ -117,9 +119,9 @@ def rewrites(tex):
     chains = [c for c in equation.relations if isinstance(c, Chain) and len(c.sides) >= 2]
     if chains:
         chain = chains[0]
-        sides = [tex[s.start:s.end].strip() for s in reversed(chain.sides)]
-        found.append(Edit("sides swapped", _context(tex, chain.start, chain.end),
-                          _replace(tex, chain.start, chain.end, " = ".join(sides))))
+        sides = [tex[_with_sizing(tex, s.start):s.end].strip() for s in reversed(chain.sides)]
+        start = _with_sizing(tex, chain.start)
+        found.append(Edit("sides swapped", _context(tex, start, chain.end), _replace(tex, start, chain.end, " = ".join(sides))))
     for chain in equation.relations:
         side = next((s for s in chain.sides if _reorderable(s)), None)
         if side is not None:
@@ -140,6 +142,18 @@ def rewrites(tex):
     if spaced != tex:
         found.append(Edit("spacing added", "\\, between factors, \\; around signs", spaced))
     return found
+
+
+_SIZING = re.compile(r"\\(left|right|bigl|bigr|Bigl|Bigr|biggl|biggr|Biggl|Biggr|big|Big|bigg|Bigg)\s*$")
+
+
+def _with_sizing(tex, start):
+    """``start`` moved back over sizing commands (``\left``, ``\Big``) that belong to the delimiter there."""
+    while True:
+        match = _SIZING.search(tex[:start])
+        if not match:
+            return start
+        start = match.start()
 
 
 def _reorderable(side):

@@ -83,7 +83,8 @@ TABLE = (
     Entry(r"(a, b, c)", "a column vector", "sympy.Matrix([a, b, c])"),
     Entry(r"\sum_{k=0}^{n} a_k", "the sum over k of the rest of the term", "sum over k of a_k"),
     Entry(r"\sum_{k=0}^{\infty}, \cdots", "an infinite series: its terms up to the order given by series=; a sum that ends in "
-          r"\cdots continues with the same step between powers", "the series truncated, compared up to that order"),
+          r"\cdots continues with the same step between powers, and the sign before \cdots continues the signs shown",
+          "the series truncated, compared up to that order"),
     Entry(r"a_1, \dots, a_n", "a list written by its first and last member", "a_1, a_2, ..., a_n for the bound n"),
     Entry(r"O(s^3)", "terms of order 3 and higher in s", "both sides compared up to s^2"),
     Entry(r"a = b = c", "a chain of equalities: every side equal to what the check derived", "each side compared"),
@@ -235,8 +236,11 @@ def _is_dots(term):
 
 def _sum(node, rd):
     total, degrees, continued = 0, [], False
-    for sign, term in node.terms:
+    for position, (sign, term) in enumerate(node.terms):
         if _is_dots(term):
+            if position != len(node.terms) - 1:
+                raise NotationError(r"\cdots must end a sum")
+            _check_continuation([s for s, _ in node.terms[:-1]], sign)
             continued = True
             continue
         value = _term(term, rd)
@@ -248,12 +252,28 @@ def _sum(node, rd):
     if continued:
         if not rd.series:
             raise NotationError(r"a sum that ends in \cdots is a series: the check must say series=(variable, order)")
-        known = [d for d in degrees if d is not None]
+        known = sorted({d for d in degrees if d is not None})
         if not known:
             raise NotationError(r"a sum that ends in \cdots has no power of the series variable to continue")
-        step = known[-1] - known[-2] if len(known) >= 2 and known[-1] > known[-2] else 1
+        step = min(b - a for a, b in zip(known, known[1:])) if len(known) >= 2 else 1
         rd.truncate_at(known[-1] + step - 1)
     return total
+
+
+def _check_continuation(signs, dots_sign):
+    r"""The sign before \cdots continues the pattern of the signs shown: the same sign when all terms
+    have one sign, the other sign when they alternate (sin: theta - theta^3/3! + theta^5/5! - ...)."""
+    if len(signs) < 2:
+        return
+    if len(set(signs)) == 1:
+        expected = signs[0]
+    elif all(a != b for a, b in zip(signs, signs[1:])):
+        expected = "-" if signs[-1] == "+" else "+"
+    else:
+        return
+    if dots_sign != expected:
+        raise NotationError(f"the sign before \\cdots ({dots_sign}) breaks the pattern of the terms shown "
+                            f"({' '.join(signs)}): it should be {expected}")
 
 
 def _lowest_degree(value, var):

@@ -261,7 +261,7 @@ class Equation:
     tex: str
     relations: list = field(default_factory=list)
     ranges: dict = field(default_factory=dict)
-    annotations: list = field(default_factory=list)
+    annotations: list = field(default_factory=list)   # (start, end) of each annotation in tex
 
 
 def name_key(name):
@@ -343,7 +343,7 @@ def _is_annotation_group(group):
 def _separate(tokens, tex):
     """Top-level separators, annotations, index ranges and trailing punctuation of a display.
 
-    Returns (tokens for the parser, annotations as TeX snippets, {index: values}).
+    Returns (tokens for the parser, (start, end) of each annotation, {index: values}).
     """
     out, annotations, ranges = [], [], {}
     i, depth, aligned = 0, 0, False
@@ -367,7 +367,7 @@ def _separate(tokens, tex):
             if top and kind == "LPAR" and out and out[-1].type == "SEP":
                 end = _balanced_end(tokens, i)
                 if _is_annotation_group(tokens[i:end]):
-                    annotations.append(tex[tok.start_pos:tokens[end - 1].end_pos])
+                    annotations.append((tok.start_pos, tokens[end - 1].end_pos))
                     depth -= 1
                     i = end
                     continue
@@ -407,7 +407,7 @@ def _separate(tokens, tex):
             end = j
             while end > i and tokens[end - 1].type in ("COMMA", "PERIOD"):
                 end -= 1
-            annotations.append(tex[tok.start_pos:tokens[end - 1].end_pos])
+            annotations.append((tok.start_pos, tokens[end - 1].end_pos))
             i = end
             continue
         out.append(tok)
