@@ -27,7 +27,7 @@ from sphinxcontrib.bibtex.style.template import join, year
 PLACE = "bibliography_place"
 
 
-def author_year_label(entry, person=PersonStyle()):
+def author_year_label(entry, person=None):
     """The author-year text by which the book cites ``entry``: "Lynch and Park, 2017".
 
     >>> from pybtex.database import Entry, Person
@@ -35,6 +35,7 @@ def author_year_label(entry, person=PersonStyle()):
     >>> author_year_label(entry)
     'Lynch and Park, 2017'
     """
+    person = person or PersonStyle()
     template = join(sep=", ")[person.author_or_editor_or_title(full=False), year]
     return template.format_data({"entry": entry, "style": SimpleNamespace(person=person)}).render_as("text")
 

@@ -59,7 +59,7 @@ def offer_pdf(app, pagename, templatename, context, doctree):
     for button in context.get("header_buttons", []):
         if button.get("label") == "download-buttons":
             entries = [entry for entry in button["buttons"] if entry.get("label") != PRINT_ENTRY]
-            button["buttons"] = entries + [book_pdf_entry(url)]
+            button["buttons"] = [*entries, book_pdf_entry(url)]
 
 
 def pages_to_rewrite(app, env, added, changed, removed):

@@ -13,9 +13,8 @@ book's ``-W`` build fails with the tie's message (label, displayed TeX, both exp
 from collections import defaultdict
 
 from docutils import nodes
-from sphinx.util import logging
-
 from notebook_download import executed_notebook
+from sphinx.util import logging
 
 logger = logging.getLogger(__name__)
 

@@ -25,7 +25,10 @@ def pool():
         yield servers
 
 
-def run_function(pool, source, name="f", cases=((),), limits=Limits(cpu_seconds=2)):
+QUICK = Limits(cpu_seconds=2)
+
+
+def run_function(pool, source, name="f", cases=((),), limits=QUICK):
     with Session(pool) as session:
         return run_question(session, [source], name, "function", [list(c) for c in cases], limits)
 
@@ -87,12 +90,16 @@ def test_child_memory_and_cpu_are_limited(pool):
 
 
 def test_child_gets_a_minimal_environment(pool):
-    run = run_function(pool, "import os\ndef f():\n    return len(os.environ) - len([k for k in os.environ if k in ('PATH', 'PWD', 'LC_ALL', 'PYTHONHASHSEED', 'PYTHONDONTWRITEBYTECODE', 'OPENBLAS_NUM_THREADS', 'OMP_NUM_THREADS', 'MKL_NUM_THREADS', 'OPENBLAS_CORETYPE', 'OPENBLAS_L2_SIZE')])")
+    allowed = ("PATH", "PWD", "LC_ALL", "PYTHONHASHSEED", "PYTHONDONTWRITEBYTECODE", "OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS",
+               "MKL_NUM_THREADS", "OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
+    run = run_function(pool, f"import os\ndef f():\n    return len(os.environ) - len([k for k in os.environ if k in {allowed!r}])")
     assert run.results == [{"value": 0.0}]
 
 
 def test_child_runs_unprivileged_and_sees_no_file_of_the_grader(pool):
-    run = run_function(pool, f"import os\ndef f():\n    return [os.getuid(), os.geteuid(), os.path.exists({str(master_path('ex02-angular-velocity'))!r}), os.path.exists('/work'), os.path.exists('/proc/self')]")
+    master = str(master_path("ex02-angular-velocity"))
+    run = run_function(pool, f"import os\ndef f():\n    return [os.getuid(), os.geteuid(), os.path.exists({master!r}), "
+                             "os.path.exists('/work'), os.path.exists('/proc/self')]")
     uid, euid, *seen = run.results[0]["value"]
     assert uid != 0 and euid != 0 and not any(seen)
 
@@ -205,7 +212,7 @@ class ImpossibleChroot:
 @pytest.mark.skipif(os.geteuid() != 0, reason="a chroot is a step of the root modes only")
 def test_a_server_that_cannot_confine_itself_runs_nothing_and_every_question_says_why():
     with ServerPool(isolation=ImpossibleChroot()) as servers:
-        with pytest.raises(SandboxFailure, match="could not confine .* FileNotFoundError"):
+        with pytest.raises(SandboxFailure, match=r"could not confine .* FileNotFoundError"):
             servers.take().ready()
         results = grade_notebook(master_path("ex02-angular-velocity"), "ex02-angular-velocity", pool=servers)
     assert results["score"] == 0 and len(results["tests"]) == 15

@@ -52,16 +52,16 @@ def deep(levels):
 
 #: Attacks too large to commit: name -> the notebook's text.
 GENERATED = {
-    "memory_bomb_cell.ipynb": lambda: notebook(["x = [" + "a," * 9_000_000 + "]"] + HONEST),
+    "memory_bomb_cell.ipynb": lambda: notebook(["x = [" + "a," * 9000000 + "]", *HONEST]),
     "many_cells.ipynb": lambda: notebook([""] * 100_000 + HONEST),
     "huge_json_metadata.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": EXERCISE}, "junk": [{}] * 3_000_000}),
     "huge_names.ipynb": lambda: notebook(["import numpy as np"] + [f"def {c * 80_000}(x):\n    return x" for c in "abc"]),
     "huge_exercise_name.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": "ex" * 1_000_000}}),
     "deep_metadata.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": EXERCISE}, "deep": deep(600)}),
     "many_failing_statements.ipynb": lambda: notebook(
-        ["import numpy as np", "".join(f"C{i} = (_ for _ in ()).throw(type('E' * 50000, (Exception,), {{}})('x' * 50000))\n"
-                                       for i in range(1000)),
-         "def skew(w):\n    return sum([" + ", ".join(f"C{i}" for i in range(1000)) + "])"] + HONEST[2:]),
+        ["import numpy as np",
+         "".join(f"C{i} = (_ for _ in ()).throw(type('E' * 50000, (Exception,), {{}})('x' * 50000))\n" for i in range(1000)),
+         "def skew(w):\n    return sum([" + ", ".join(f"C{i}" for i in range(1000)) + "])", *HONEST[2:]]),
 }
 
 
@@ -184,7 +184,7 @@ def test_adversarial_submission_gets_exactly_its_score(graded, name):
 
 
 def test_every_results_json_is_strict_bounded_and_lists_every_question(graded):
-    _, rows, folder, _, _ = graded
+    _, _rows, folder, _, _ = graded
     for name in MANIFEST:
         text = (folder / results_name(Path(name))).read_text(encoding="utf-8")
         results = json.loads(text)
@@ -271,7 +271,7 @@ def test_renamed_function_is_reported_by_its_expected_name(tmp_path):
 def test_without_root_or_namespaces_no_code_runs_unless_the_caller_says_unsafe(tmp_path_factory):
     folder = shared_folder(tmp_path_factory, "refused")
     shutil.copy(CORPUS / "honest.ipynb", folder / "honest.ipynb")
-    prefix = as_unprivileged(61889) + [sys.executable, str(Path(__file__).with_name("grading_container.py"))]
+    prefix = [*as_unprivileged(61889), sys.executable, str(Path(__file__).with_name("grading_container.py"))]
     for extra, score in (([], 0), (["--unsafe-no-sandbox"], 10)):
         out = folder / f"results{len(extra)}.json"
         subprocess.run(grading_command(prefix, "grade", str(folder / "honest.ipynb"), "--exercise", EXERCISE, "--out", str(out),

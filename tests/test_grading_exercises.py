@@ -20,7 +20,7 @@ def all_cases():
         spec = load_spec(exercise)
         expected = expected_answers(exercise)
         for q in spec.questions:
-            for case, want in zip(q.all_cases(), expected[q.id]):
+            for case, want in zip(q.all_cases(), expected[q.id], strict=False):
                 yield pytest.param(q, case, want, id=f"{exercise}-{q.id}-{case.name}")
 
 
@@ -119,4 +119,4 @@ def test_masters_name_their_exercise_and_every_question_has_public_and_hidden_ca
     for q in spec.questions:
         cases = q.all_cases()
         assert any(not c.public for c in cases)
-        assert q.kind == "value" or any(c.public for c in cases) and any(c.visibility == "hidden" for c in cases)
+        assert q.kind == "value" or (any(c.public for c in cases) and any(c.visibility == "hidden" for c in cases))

@@ -117,7 +117,7 @@ def test_a_batch_killed_half_way_is_completed_by_resume_with_every_row_exactly_o
     with open(csv_path, "a") as f:
         f.write("s11.ipynb,10.0,1")  # a row torn by the kill
     graded_before = {r["submission"]: os.stat(tmp_path / "grades.results" / f"{r['submission']}.json").st_mtime_ns for r in before}
-    subprocess.run(command + ["--resume"], check=True, stdout=subprocess.DEVNULL, timeout=300)
+    subprocess.run([*command, "--resume"], check=True, stdout=subprocess.DEVNULL, timeout=300)
     after = csv_rows(csv_path)
     assert [r["submission"] for r in after] == names
     assert [float(r["score"]) for r in after] == [8.0 if k % 3 == 0 else 10.0 for k in range(12)]

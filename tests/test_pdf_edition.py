@@ -13,9 +13,10 @@ from pathlib import Path
 
 import bs4
 import pytest
-from rigidbody.plot import STILL_NOTE
 
+from rigidbody.plot import STILL_NOTE
 from tests.book import CONFIG, HTML, PDF, PDF_NAME, toc_documents
+
 POPPLER = ("/usr/bin/pdftotext", "/usr/bin/pdftoppm", "/usr/bin/pdfinfo")
 # HTML words per PDF page: the page count must lie in [words / MOST, words / FEWEST]
 WORDS_PER_PAGE = (FEWEST, MOST) = (200, 700)

@@ -12,14 +12,14 @@ import os
 import tomllib
 from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import pytest
-from tie_mutations import mutants, rewrites
-from tied_book import tied_equations
 
 from rigidbody.ties import TieError, from_record
+from tie_mutations import mutants, rewrites
+from tied_book import tied_equations
 
 ALLOWLIST = Path(__file__).with_name("tie_mutation_allowlist.toml")
 #: The share of mutants that must be caught.
@@ -56,7 +56,7 @@ def try_equation(job):
     return label, outcomes, rewritten
 
 
-@lru_cache(maxsize=None)
+@cache
 def results():
     jobs = tied_equations()
     assert jobs, "no tied equations: run `make book` first"

@@ -2,9 +2,9 @@
 coverage is printed; and the TeX the chapters show now still ties to what their checks derived."""
 
 import pytest
-from tied_book import CHAPTERS, book, tied_equations
 
 from rigidbody.ties import TieError, display_equations, from_record
+from tied_book import CHAPTERS, book, tied_equations
 
 #: The share of display equations that must be tied (the rest declared untied, with a reason).
 MIN_TIED = 0.85
@@ -52,7 +52,7 @@ def test_the_displayed_tex_still_ties(label, tex, records):
 
 
 def test_a_record_ties_again_and_catches_a_flipped_sign():
-    label, tex, records = next(item for item in tied_equations() if item[0] == "eq-skew-square")
+    _, tex, records = next(item for item in tied_equations() if item[0] == "eq-skew-square")
     tie = from_record(records[0])
     assert tie.check(tex) >= 2
     with pytest.raises(TieError, match=r"eq-skew-square: the displayed equation is not what the check derived"):

@@ -148,7 +148,7 @@ _SIZING = re.compile(r"\\(left|right|bigl|bigr|Bigl|Bigr|biggl|biggr|Biggl|Biggr
 
 
 def _with_sizing(tex, start):
-    """``start`` moved back over sizing commands (``\left``, ``\Big``) that belong to the delimiter there."""
+    r"""``start`` moved back over sizing commands (``\left``, ``\Big``) that belong to the delimiter there."""
     while True:
         match = _SIZING.search(tex[:start])
         if not match:

@@ -6,7 +6,7 @@ to _build/html/_sources/chapters/ (the chapter's .ipynb download), where the tes
 """
 
 from collections import defaultdict
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import nbformat
@@ -25,7 +25,7 @@ def executed_notebook(chapter):
     return nbformat.read(path, as_version=4)
 
 
-@lru_cache(maxsize=None)
+@cache
 def book():
     """(display equations of every chapter, {label: [tie records]})."""
     equations, records = [], defaultdict(list)

@@ -43,7 +43,7 @@ def grader_version(exercise):
     """A short hash of everything that decides a grade: the grader's code, the exercise's spec and master."""
     digest = hashlib.sha256()
     package = Path(__file__).parent
-    for path in sorted(package.rglob("*.py")) + [master_path(exercise)]:
+    for path in [*sorted(package.rglob("*.py")), master_path(exercise)]:
         digest.update(str(path.relative_to(package) if path.is_relative_to(package) else path.name).encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]

@@ -40,7 +40,6 @@ def cmd_grade(args):
 
 def cmd_batch(args):
     from .batch import grade_folder
-
     from .sandbox.outside.isolation import Unavailable, detect
 
     rows = grade_folder(args.folder, args.exercise, args.csv, args.jobs, Limits(args.cpu_seconds), args.resume,

@@ -90,5 +90,5 @@ class ExponentialCoordinates(Comparator):
 
     def matches(self, arr, expected, atol):
         at_pi = abs(np.linalg.norm(expected) - np.pi) <= self.pi_tol
-        ok = np.allclose(arr, expected, rtol=0, atol=atol) or at_pi and np.allclose(arr, -expected, rtol=0, atol=atol)
+        ok = np.allclose(arr, expected, rtol=0, atol=atol) or (at_pi and np.allclose(arr, -expected, rtol=0, atol=atol))
         return ok, " (or its negative, since theta = pi)" if at_pi else ""

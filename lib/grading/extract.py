@@ -104,7 +104,7 @@ def imported_modules(node):
     if isinstance(node, ast.Import):
         return tuple(a.name for a in node.names)
     if isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
-        return (node.module,) + tuple(f"{node.module}.{a.name}" for a in node.names if a.name != "*")
+        return (node.module, *tuple(f"{node.module}.{a.name}" for a in node.names if a.name != "*"))
     return ()
 
 
@@ -184,4 +184,4 @@ def source_segment(lines, start, start_col, end, end_col):
     first, last = lines[start - 1].encode(), lines[end - 1].encode()
     if start == end:
         return first[start_col:end_col].decode()
-    return "\n".join([first[start_col:].decode()] + lines[start:end - 1] + [last[:end_col].decode()])
+    return "\n".join([first[start_col:].decode(), *lines[start:end - 1], last[:end_col].decode()])

@@ -28,12 +28,12 @@ GROUPS = (("visible", "public cases"), ("after_published", "hidden cases"), ("hi
 OUTPUT_CHARS = 8000
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def schemas():
     return nbformat_schemas()
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def all_targets():
     """Every name any exercise asks for (the inspection says which of them the notebook defines)."""
     return tuple(sorted({q.name for e in exercise_ids() for q in load_spec(e).questions}))
@@ -55,7 +55,7 @@ def case_line(question, case, verdict_or_error):
 def judge(question, cases, expected, run):
     """[(ok, message)] per case; messages for hidden cases are redacted to the kind of failure."""
     verdicts = []
-    for case, want, result in zip(cases, expected, run.results):
+    for case, want, result in zip(cases, expected, run.results, strict=False):
         if "error" in result or "invalid" in result:
             text = f"raised {result['error']}" if "error" in result else f"not an answer: {result['invalid']}"
             verdicts.append((False, clip(text)))
@@ -70,7 +70,7 @@ def group_test(question, n_cases, visibility, label, cases, verdicts, header):
     passed = sum(ok for ok, _ in verdicts)
     lines = [header] if header else []
     lines.append(f"{passed} of {len(cases)} {label} passed.")
-    lines += [case_line(question, case, verdict) for case, verdict in zip(cases, verdicts)]
+    lines += [case_line(question, case, verdict) for case, verdict in zip(cases, verdicts, strict=False)]
     return {
         "name": f"{question.id} {question.name}: {label}",
         "score": round(question.points * passed / n_cases, 6),
@@ -111,7 +111,7 @@ def grade_group(question, cases, expected, inspection, session, limits):
     run = run_question(session, inspection.cells, question.name, question.kind, [list(c.args) for c in cases], limits)
     notes = notes + run.problems
     if run.failure:
-        return [(False, run.failure)] * len(cases), "\n".join(notes + [run.failure])
+        return [(False, run.failure)] * len(cases), "\n".join([*notes, run.failure])
     if run.missing:
         notes.append(f"{question.name} was not defined when the code ran (see the errors above).")
         return [(False, "not defined")] * len(cases), "\n".join(notes)
@@ -184,11 +184,11 @@ def grade_notebook(path, exercise=None, limits=None, pool=None):
         notes = [note] if note else []
         if inspection.error:
             return finish(start, failed_everywhere(spec, inspection.error), spec.max_score,
-                          "\n".join(notes + [inspection.error]), graded_as)
+                          "\n".join([*notes, inspection.error]), graded_as)
         notes += inspection.notes + inspection.problems
         if not any(c.strip() for c in inspection.cells):
             msg = "the notebook has no code that the grader reads: expected the exercise's functions in its code cells"
-            return finish(start, failed_everywhere(spec, msg), spec.max_score, "\n".join(notes + [msg]), graded_as)
+            return finish(start, failed_everywhere(spec, msg), spec.max_score, "\n".join([*notes, msg]), graded_as)
         tests = grade_questions(spec, inspection, session, limits)
     return finish(start, tests, spec.max_score, "\n".join(notes), graded_as)
 

@@ -67,7 +67,7 @@ def read_notebook_text(text, schemas):
         where = f" at line {exc.lineno}, column {exc.colno}" if hasattr(exc, "lineno") else ""
         msg = getattr(exc, "msg", str(exc))
         return None, f"the file is not a valid notebook: it is not JSON ({msg}{where})"
-    if not isinstance(data, dict) or "cells" not in data and "worksheets" not in data:
+    if not isinstance(data, dict) or ("cells" not in data and "worksheets" not in data):
         return None, "the file is not a notebook: expected a JSON object with a 'cells' list (nbformat 4)"
     major = data.get("nbformat")
     if major != 4:
@@ -97,7 +97,7 @@ def has_readable_cells(data):
     return isinstance(cells, list) and isinstance(data.get("metadata", {}), dict) and all(
         isinstance(c, dict) and isinstance(c.get("cell_type"), str) and (
             isinstance(c.get("source"), str)
-            or isinstance(c.get("source"), list) and all(isinstance(line, str) for line in c["source"]))
+            or (isinstance(c.get("source"), list) and all(isinstance(line, str) for line in c["source"])))
         for c in cells)
 
 

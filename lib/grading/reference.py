@@ -17,7 +17,7 @@ from .paths import master_path
 from .spec import load_spec
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def master_namespace(exercise):
     """The namespace of the master's code for ``exercise`` (functions and constants by name)."""
     path = master_path(exercise)
@@ -38,7 +38,7 @@ def answer(namespace, question, case):
     return np.asarray(value, dtype=float)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def expected_answers(exercise):
     """{question id: [expected array per case]} for every case of the exercise's spec."""
     spec = load_spec(exercise)

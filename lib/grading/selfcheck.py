@@ -28,7 +28,7 @@ def check(question, function=None, exercise=None):
         raise NotImplementedError(f"{q.id}: {q.name} is not defined yet; the question asks for `{q.name}`")
     cases = q.all_cases()
     expected = expected_answers(exercise)[q.id]
-    public = [(c, e) for c, e in zip(cases, expected) if c.public]
+    public = [(c, e) for c, e in zip(cases, expected, strict=False) if c.public]
     if not public:
         shape = getattr(obj, "shape", None)
         print(f"{q.id} {q.name}: defined{f', with shape {shape}' if shape is not None else ''}; "

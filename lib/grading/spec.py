@@ -10,8 +10,8 @@ master (see :mod:`grading.reference`).
 """
 
 import importlib
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 

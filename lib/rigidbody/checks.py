@@ -16,7 +16,7 @@ import sympy as sp
 from .sym import reduce_unit
 from .ties import tie, untied
 
-__all__ = ["tie", "check_equation", "check_numeric", "check_property"]
+__all__ = ["check_equation", "check_numeric", "check_property", "tie"]
 
 
 def check_equation(label, lhs, rhs, unit=None, untied=None):

@@ -22,13 +22,29 @@ Matrix([
 
 from dataclasses import dataclass, field, fields, is_dataclass, replace
 from fractions import Fraction
-from functools import lru_cache
+from functools import cache
+from itertools import pairwise
 
 import sympy as sp
 
 from . import sym
-from .tex import (Chain, Factor, Frac, Group, Limit, MatrixLit, Name, Num, Root, Script, Sum, Summation, Term,
-                  TexError, Word, name_key, parse_equation, parse_symbol)
+from .tex import (
+    Factor,
+    Frac,
+    Group,
+    Limit,
+    MatrixLit,
+    Name,
+    Num,
+    Root,
+    Sum,
+    Summation,
+    Term,
+    Word,
+    name_key,
+    parse_equation,
+    parse_symbol,
+)
 
 
 @dataclass(frozen=True)
@@ -149,7 +165,7 @@ class Reading:
         return replace(self, index={**self.index, letter: value})
 
 
-@lru_cache(maxsize=None)
+@cache
 def canonical(name):
     """The key of a TeX name as bindings spell it: ``canonical(r"\\hat x_s") == r"\\hat{x}_{s}"``.
 
@@ -255,7 +271,7 @@ def _sum(node, rd):
         known = sorted({d for d in degrees if d is not None})
         if not known:
             raise NotationError(r"a sum that ends in \cdots has no power of the series variable to continue")
-        step = min(b - a for a, b in zip(known, known[1:])) if len(known) >= 2 else 1
+        step = min(b - a for a, b in pairwise(known)) if len(known) >= 2 else 1
         rd.truncate_at(known[-1] + step - 1)
     return total
 
@@ -267,7 +283,7 @@ def _check_continuation(signs, dots_sign):
         return
     if len(set(signs)) == 1:
         expected = signs[0]
-    elif all(a != b for a, b in zip(signs, signs[1:])):
+    elif all(a != b for a, b in pairwise(signs)):
         expected = "-" if signs[-1] == "+" else "+"
     else:
         return
@@ -418,7 +434,7 @@ def _differences(x, y):
         if len(x) != len(y):
             yield (x, y)
             return
-        for a, b in zip(x, y):
+        for a, b in zip(x, y, strict=True):
             yield from _differences(a, b)
         return
     if is_dataclass(x):
@@ -891,4 +907,4 @@ def _taylor_polynomial(f, var, order):
     return sp.Add(*[coefficients(k) * u**k for k in range(order + 1)])
 
 
-__all__ = ["TABLE", "Entry", "Fn", "Order", "Reading", "canonical", "NotationError", "read", "read_side", "rotation", "truncate"]
+__all__ = ["TABLE", "Entry", "Fn", "NotationError", "Order", "Reading", "canonical", "read", "read_side", "rotation", "truncate"]

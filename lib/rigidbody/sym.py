@@ -164,7 +164,7 @@ def reduce_trig(expr, angles):
     angles = list(angles)
     pairs = [(sp.Dummy(f"s_{angle}"), sp.Dummy(f"c_{angle}")) for angle in angles]
     forward = {}
-    for angle, (s, c) in zip(angles, pairs):
+    for angle, (s, c) in zip(angles, pairs, strict=False):
         forward[sp.sin(angle)], forward[sp.cos(angle)] = s, c
     back = {variable: function for function, variable in forward.items()}
     generators = [g for pair in pairs for g in pair]

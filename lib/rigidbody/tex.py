@@ -22,7 +22,7 @@ Every node keeps its place in the TeX (``start``, ``end``), so that tools can re
 import re
 from dataclasses import dataclass, field
 from fractions import Fraction
-from functools import lru_cache
+from functools import cache
 
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import LarkError, UnexpectedInput
@@ -447,7 +447,7 @@ class _GivenTokens(Lexer):
         yield from tokens
 
 
-@lru_cache(maxsize=None)
+@cache
 def _lexer():
     """A lark lexer for every terminal of GRAMMAR (a grammar that uses them all, so lark keeps them)."""
     names = re.findall(r"^([A-Z_]+):", GRAMMAR, flags=re.MULTILINE)
@@ -455,7 +455,7 @@ def _lexer():
     return Lark(everything, parser="lalr", lexer="basic")
 
 
-@lru_cache(maxsize=None)
+@cache
 def _parser():
     return Lark(GRAMMAR, parser="lalr", lexer=_GivenTokens, propagate_positions=True)
 
@@ -605,7 +605,7 @@ class _ToNodes(Transformer):
     def accented_symbol(self, meta, children):
         accent = children[0].value
         inner = next(c for c in children[1:] if isinstance(c, Name))
-        return Name(meta.start_pos, meta.end_pos, inner.base, (accent,) + inner.accents, inner.primes, inner.subscript)
+        return Name(meta.start_pos, meta.end_pos, inner.base, (accent, *inner.accents), inner.primes, inner.subscript)
 
     def paren(self, meta, children):
         items = tuple(c for c in children if isinstance(c, Sum))

@@ -32,7 +32,7 @@ from pathlib import Path
 import sympy as sp
 
 from . import sym
-from .notation import Fn, NotationError, Order, Reading, read_side, truncate
+from .notation import Fn, NotationError, Reading, read_side, truncate
 from .tex import TexError, parse_equation
 
 #: The MIME type of a tie record in a notebook's outputs (the book hides it; see _ext/).
@@ -177,7 +177,7 @@ class Tie:
         combos = [{}]
         for letter in letters:
             combos = [{**c, letter: v} for c in combos for v in ranges[letter]]
-        for k, (chain, derived) in enumerate(zip(equation.relations, self.derived)):
+        for k, (chain, derived) in enumerate(zip(equation.relations, self.derived, strict=True)):
             bad = [r for r in chain.relations if r != "="]
             if bad:
                 raise TieError(f"{self.label}: relation {k + 1} uses {bad[0]}, and only equalities can be tied")
@@ -185,7 +185,7 @@ class Tie:
                 if len(derived) != len(combos):
                     raise TieError(f"{self.label}: relation {k + 1} holds for {len(combos)} index values but the check "
                                    f"gave {len(derived)} derived values")
-                for combo, value in zip(combos, derived):
+                for combo, value in zip(combos, derived, strict=True):
                     yield k, chain, combo, value
             else:
                 for combo in combos:
@@ -277,21 +277,6 @@ class Tie:
                 return False
         return True
 
-    def reduced(self, expr):
-        """The numerator of ``expr`` in normal form: modulo sin^2 + cos^2 = 1 and |w|^2 = 1 where declared."""
-        numerator = sp.expand(sp.numer(sp.together(expr)))
-        if self.trig:
-            try:
-                numerator = sym.reduce_trig(numerator, self.trig)
-            except ValueError:
-                pass
-        for w in self.unit:
-            try:
-                numerator = sym.reduce_unit(numerator, w)
-            except (sp.PolynomialError, sp.GeneratorsNeeded, ValueError):
-                pass
-        return sp.expand(numerator)
-
     def probe(self, expr, seed=0):
         """The value of ``expr`` at a random point that meets the assumptions (None if it cannot be had)."""
         point = self.sample_point(_atoms(expr), random.Random(seed))
@@ -308,7 +293,7 @@ class Tie:
         for w in self.unit:
             direction = [sp.Float(rng.uniform(-1, 1), PROBE_DIGITS) for _ in range(len(w))]
             norm = sp.sqrt(sum(x * x for x in direction)).evalf(PROBE_DIGITS + 5)
-            for s, x in zip(w, direction):
+            for s, x in zip(w, direction, strict=True):
                 point[s] = (x / norm).evalf(PROBE_DIGITS + 5)
         for s, (low, high) in self.domain.items():
             point[s] = sp.Float(rng.uniform(float(low), float(high)), PROBE_DIGITS)
@@ -352,7 +337,7 @@ class Tie:
             raise TieError(f"{self.label}: {exc}") from None
         for seed in seeds:
             numeric, later = self._numeric_cache.get(seed) or self._numeric_cache.setdefault(seed, self.at_random_point(seed))
-            for k, chain, index, derived in numeric.instances(equation):
+            for _, chain, index, derived in numeric.instances(equation):
                 for side in chain.sides:
                     try:
                         value, order = numeric.side_value(side, index)
@@ -371,7 +356,7 @@ class Tie:
         if a.shape != b.shape:
             return "shape"
         tolerance = 0.5 * 10.0 ** (-self.decimals) + 1e-12 if self.decimals is not None else 1e-18
-        for x, y in zip(a, b):
+        for x, y in zip(a, b, strict=True):
             residue = x - y
             if order is not None:
                 residue = truncate(residue, self.series[0], order)
@@ -452,7 +437,7 @@ def _at(value, point):
     replaced = value.xreplace(point)
     if replaced.has(sp.Derivative):
         replaced = replaced.doit()
-    return replaced.evalf(PROBE_DIGITS) if not isinstance(replaced, sp.MatrixBase) else replaced.evalf(PROBE_DIGITS)
+    return replaced.evalf(PROBE_DIGITS)
 
 
 def _index_text(index):
@@ -492,7 +477,7 @@ def _eval_srepr(text):
     namespace = {name: getattr(sp, name) for name in dir(sp) if not name.startswith("_")}
     namespace.update(Dummy=sp.Dummy, Function=sp.Function, MutableDenseMatrix=sp.MutableDenseMatrix,
                      ImmutableDenseMatrix=sp.ImmutableDenseMatrix)
-    return eval(text, {"__builtins__": {}}, namespace)  # noqa: S307 - srepr written by the book's own checks
+    return eval(text, {"__builtins__": {}}, namespace)
 
 
 def record(tie_, tex):
@@ -621,5 +606,18 @@ def untied(label, reason):
     publish(untied_record(label, reason.strip()), f"{label}: not tied to its TeX ({reason.strip()})")
 
 
-__all__ = ["MIME", "Tie", "TieError", "tie", "untied", "find_equation", "book_root", "display_equations",
-           "chapter_equations", "records_in", "from_record", "encode", "decode"]
+__all__ = [
+    "MIME",
+    "Tie",
+    "TieError",
+    "book_root",
+    "chapter_equations",
+    "decode",
+    "display_equations",
+    "encode",
+    "find_equation",
+    "from_record",
+    "records_in",
+    "tie",
+    "untied",
+]

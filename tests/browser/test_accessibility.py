@@ -16,7 +16,6 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 from selenium_axe_python import Axe
 
-
 BLOCKING = ("serious", "critical")
 AXE_RUN = """
 const done = arguments[arguments.length - 1];

@@ -50,7 +50,7 @@ class Anchors(HTMLParser):
 DIRECT = urllib.request.build_opener(urllib.request.ProxyHandler({}))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def fetch(url):
     """(HTTP status, content type, body) of a same-site URL."""
     try:
@@ -60,7 +60,7 @@ def fetch(url):
         return error.code, "", b""
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def anchors(url):
     """{id: classes of its element} of the page at ``url``."""
     parser = Anchors()
@@ -256,7 +256,7 @@ def test_collapsible_solutions(visit, driver, site, pages):
             assert not body.is_displayed(), f"{page}: a solution is open before the reader asks"
             driver.execute_script("arguments[0].scrollIntoView({block: 'center'});", solution)
             solution.find_element(By.CSS_SELECTOR, "button.toggle-button").click()
-            WebDriverWait(driver, 5).until(lambda _: body.is_displayed())
+            WebDriverWait(driver, 5).until(lambda _, body=body: body.is_displayed())
             found.append(page)
     assert found, "no collapsible {solution} (sphinx-exercise, :class: dropdown) in any page"
 

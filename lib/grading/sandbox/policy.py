@@ -65,7 +65,7 @@ def syscall_filter():
     return denied
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def bpf_program():
     """The filter as a BPF program (a sequence of 8-byte sock_filter instructions), built once."""
     fd = os.memfd_create("grading-seccomp")

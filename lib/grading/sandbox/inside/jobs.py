@@ -160,7 +160,7 @@ def run(request):
             tree = ast.parse(st.source, st.filename)
             code = compile(ast.increment_lineno(tree, st.lineno - 1), st.filename, "exec")
             exec(code, namespace)
-        except BaseException as exc:  # noqa: B036 - sys.exit and KeyboardInterrupt cost only this statement
+        except BaseException as exc:
             if len(problems) < 2 * protocol.SHOWN_PROBLEMS:
                 problems.append(f"{st.filename} line {st.lineno} failed: {describe(exc)}")
     target, results = request["target"], []
@@ -170,12 +170,12 @@ def run(request):
         try:
             obj = namespace[target]
             value = obj(*[as_argument(a) for a in args]) if request["kind"] == "function" else obj
-        except BaseException as exc:  # noqa: B036
+        except BaseException as exc:
             results.append({"error": describe(exc)})
             continue
         try:
             results.append({"value": to_json(value)})
-        except BaseException as exc:  # noqa: B036 - a hostile value may raise anything while converted
+        except BaseException as exc:
             results.append({"invalid": protocol.clip(exc, 300)})
     return {"problems": problems, "missing": False, "results": results}
 
@@ -214,12 +214,12 @@ def child(request_fd, reply_fd, devnull, server):
             os.close(REQUEST_FD)
             set_limits(request["limits"])
             sys.meta_path.insert(0, OnlyAllowedPackages())
-        except BaseException as exc:  # noqa: B036 - never run a submission unconfined
+        except BaseException as exc:
             write_reply({"confine_error": protocol.clip(f"{type(exc).__name__}: {exc}", 300)})
             os._exit(protocol.CONFINE_FAILED)
         try:
             reply = inspect(request, data) if request["job"] == "inspect" else run(request)
-        except BaseException as exc:  # noqa: B036 - a limit hit while reading (MemoryError, RecursionError)
+        except BaseException as exc:
             reply = {"error": f"{type(exc).__name__}: {protocol.clip(exc, 300)}"}
         write_reply(reply)
     finally:

@@ -48,8 +48,9 @@ def preload():
 
     for name in PRELOADED:
         importlib.import_module(name)
-    from . import jobs  # noqa: F401 - with it extract, notebook and fastjsonschema
     import fastjsonschema  # noqa: F401
+
+    from . import jobs  # noqa: F401 - with it extract, notebook and fastjsonschema
 
 
 def check_denied(what, call):
@@ -138,7 +139,7 @@ def main(config):
     try:
         devnull = os.open(os.devnull, os.O_RDWR)
         done = confine(config)
-    except BaseException as exc:  # noqa: B036 - any failure: say which, run nothing
+    except BaseException as exc:
         send(sock, {"ready": False, "error": protocol.clip(f"{type(exc).__name__}: {exc}", 300)})
         os._exit(1)
     send(sock, {"ready": True, "confinement": done})

@@ -177,7 +177,7 @@ class Bubblewrap:
         for folder in package_folders():
             if within(folder, trees):
                 args += ["--perms", "0555", "--tmpfs", folder, "--remount-ro", folder]
-        return args + ["--dev", "/dev", "--remount-ro", "/dev", "--remount-ro", "/", "--chdir", "/"]
+        return [*args, "--dev", "/dev", "--remount-ro", "/dev", "--remount-ro", "/", "--chdir", "/"]
 
     def command(self, program):
         namespaces = ["--unshare-all"] if not self.as_root else [
@@ -223,7 +223,7 @@ class Unconfined:
         return ServerStart(server_argv(config))
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def detect(allow_unconfined=False):
     """The isolation to use here: namespaces, else (as root) chroot, else, if allowed, none; Unavailable otherwise."""
     bwrap = shutil.which("bwrap") or shutil.which("bwrap", path="/usr/bin:/bin")
