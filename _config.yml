@@ -117,6 +117,8 @@ sphinx:
     jblatex_captions_to_parts: false
     jblatex_show_tocs: false
     latex_domain_indices: false
+    # the library page's index entries go through makeindex (xindy is not in the TeX Live packages installed)
+    latex_use_xindy: false
     latex_additional_files: [_ext/latex/bbm.sty, _ext/latex/rotationsbook.sty]
     latex_elements:
       papersize: a4paper

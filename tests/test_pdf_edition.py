@@ -205,8 +205,10 @@ def test_chapters_sections_equations_and_figures_carry_the_html_numbers(html, la
     assert compared > 100
 
 
-def test_equation_numbers_printed_are_those_of_the_html(html, text):
-    printed = set(re.findall(r"\((\d+\.\d+)\)", text))
+def test_equation_numbers_printed_are_those_of_the_html(html, pages):
+    # an equation's number stands at the right margin, at the end of its line (pdftotext -layout);
+    # a number in parentheses inside a line (code, "np.float64(2.0)") is not an equation number
+    printed = {number for page in pages for number in re.findall(r"\((\d+\.\d+)\)[ \t]*$", page, re.MULTILINE)}
     expected = {number for page in html for number in page.equations.values()}
     assert expected - printed == set(), "HTML equation numbers that the PDF never prints"
     chapters = {page.chapter for page in html if page.chapter}

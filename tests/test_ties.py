@@ -1,10 +1,12 @@
 """Every labelled display equation is tied to its check, or declared untied with a reason; the
 coverage is printed; and the TeX the chapters show now still ties to what their checks derived."""
 
+import re
+
 import pytest
 
 from rigidbody.ties import TieError, display_equations, from_record
-from tied_book import CHAPTERS, book, tied_equations
+from tied_book import CHAPTERS, ROOT, book, tied_equations
 
 #: The share of display equations that must be tied (the rest declared untied, with a reason).
 MIN_TIED = 0.85
@@ -40,6 +42,15 @@ def test_every_display_equation_is_tied_or_declared_untied(capsys):
     assert total > 0, "no display equations found: the scanner or the chapters are broken"
     assert not problems, "\n".join(problems)
     assert tied / total >= MIN_TIED, f"only {tied} of {total} display equations are tied (at least {MIN_TIED:.0%} must be)"
+
+
+def test_the_introduction_says_how_many_equations_are_tied():
+    intro = " ".join((ROOT / "intro.md").read_text().split())
+    said = re.search(r"Of the book's (\d+) displayed equations, (\d+) are tied to their checks this way; the other (\d+)", intro)
+    assert said, "intro.md must say how many displayed equations are tied"
+    _, tied, untied, total, _ = coverage()
+    assert tuple(map(int, said.groups())) == (total, tied, untied), (
+        f"intro.md says {said.group(0)!r}; the book has {total} displayed equations, {tied} tied, {untied} untied")
 
 
 @pytest.mark.parametrize("label, tex, records", tied_equations(), ids=lambda v: v if isinstance(v, str) and v.startswith("eq-") else "")

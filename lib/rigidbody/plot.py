@@ -211,10 +211,10 @@ class AnimationOutput:
     >>> bundle = AnimationOutput(html, alt="A growing axis.", stills=[0, 2])._repr_mimebundle_()
     >>> sorted(bundle), 'alt="A growing axis."' in bundle["text/html"]
     (['image/png', 'text/html', 'text/plain'], True)
-    >>> bundle["text/plain"]
-    'A growing axis. Shown: frames 1 and 3 of 3; the animation plays in the HTML edition.'
-    >>> AnimationOutput(html, alt="A growing axis.", stills=1).text
-    'A growing axis. Shown: frame 2 of 3; the animation plays in the HTML edition.'
+    >>> bundle["text/plain"].removesuffix(STILL_NOTE)  # the caption ends with STILL_NOTE
+    'A growing axis. Shown: frames 1 and 3 of 3; '
+    >>> AnimationOutput(html, alt="A growing axis.", stills=1).text.removesuffix(STILL_NOTE)
+    'A growing axis. Shown: frame 2 of 3; '
     >>> AnimationOutput(html, alt=" ")
     Traceback (most recent call last):
     ...

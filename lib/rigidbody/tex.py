@@ -340,6 +340,20 @@ def _is_annotation_group(group):
     return any(t.type in ("TEXT", "IN", "MATHBB", "ESCAPED_BRACE") for t in group)
 
 
+def _require_balanced(tokens):
+    """Every (, [, { and \\begin{...} closed, in order; else a TexError naming the first one left open."""
+    stack = []
+    for tok in tokens:
+        if tok.type in _OPENERS:
+            stack.append(tok)
+        elif tok.type in _CLOSERS:
+            if not stack or _OPENERS[stack[-1].type] != tok.type:
+                raise TexError(f"unbalanced {tok.value!r} at character {tok.start_pos}: it closes nothing that is open")
+            stack.pop()
+    if stack:
+        raise TexError(f"unbalanced {stack[-1].value!r} at character {stack[-1].start_pos}: it is never closed")
+
+
 def _separate(tokens, tex):
     """Top-level separators, annotations, index ranges and trailing punctuation of a display.
 
@@ -450,7 +464,7 @@ class _GivenTokens(Lexer):
 @cache
 def _lexer():
     """A lark lexer for every terminal of GRAMMAR (a grammar that uses them all, so lark keeps them)."""
-    names = re.findall(r"^([A-Z_]+):", GRAMMAR, flags=re.MULTILINE)
+    names = re.findall(r"^([A-Z_]+)(?:\.-?\d+)?:", GRAMMAR, flags=re.MULTILINE)
     everything = GRAMMAR.replace("start: body", "start: _any*\n_any: " + " | ".join(names) + "\nunused: body")
     return Lark(everything, parser="lalr", lexer="basic")
 
@@ -668,6 +682,7 @@ def _absorb_name_posts(name, posts):
 def parse_equation(tex):
     """The :class:`Equation` of a display's TeX; TexError saying what and where if it cannot be read."""
     toks = tokens(tex)
+    _require_balanced(toks)
     toks = _pair_bars(toks)
     toks, annotations, ranges = _separate(toks, tex)
     if not toks:
