@@ -103,6 +103,8 @@ sphinx:
     nb_execution_show_tb: true
     # one output box for all the text a cell prints (stdout and stderr merged in order)
     nb_merge_streams: true
+    # Markdown that a cell prints (the Notation page's list) is read as MyST, formulas included
+    nb_render_markdown_format: myst
     suppress_warnings: []
     # The library page (library.md) is generated from the docstrings, written in the NumPy style
     autosummary_generate: false

@@ -149,15 +149,10 @@ def pieces(tex):
     return [*out, tex[start:]]
 
 
-#: Entries that show fragments rather than expressions: spacing, an annotation, a series' tail.
-FRAGMENTS = (r"\,, \;, \quad, \left(, \Big(", r"\qquad (\hat\omega \text{ in } \{s\}), \;\in SO(3)",
-             r"\sum_{k=0}^{\infty}, \cdots")
-
-
 def test_every_entry_of_the_table_is_tex_the_parser_reads():
-    assert all(fragment in [entry.tex for entry in TABLE] for fragment in FRAGMENTS)
+    assert sum(entry.fragment for entry in TABLE) == 3  # spacing, an annotation, a series' tail
     for entry in TABLE:
-        if entry.tex not in FRAGMENTS:
+        if not entry.fragment:
             for piece in pieces(entry.tex):
                 parse_equation(piece)
 

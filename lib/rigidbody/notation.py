@@ -54,6 +54,7 @@ class Entry:
     tex: str
     meaning: str
     reads_as: str
+    fragment: bool = False  # TeX that is not an expression on its own (spacing, an annotation, a tail)
 
 
 #: The book's notation as the checks read it. The Notation page of the book prints this table.
@@ -100,14 +101,14 @@ TABLE = (
     Entry(r"\sum_{k=0}^{n} a_k", "the sum over k of the rest of the term", "sum over k of a_k"),
     Entry(r"\sum_{k=0}^{\infty}, \cdots", "an infinite series: its terms up to the order given by series=; a sum that ends in "
           r"\cdots continues with the same step between powers, and the sign before \cdots continues the signs shown",
-          "the series truncated, compared up to that order"),
+          "the series truncated, compared up to that order", fragment=True),
     Entry(r"a_1, \dots, a_n", "a list written by its first and last member", "a_1, a_2, ..., a_n for the bound n"),
     Entry(r"O(s^3)", "terms of order 3 and higher in s", "both sides compared up to s^2"),
     Entry(r"a = b = c", "a chain of equalities: every side equal to what the check derived", "each side compared"),
     Entry(r"x = y, \qquad z = w", "several relations in one display, in order", "one derived value each"),
     Entry(r"i = 1, 2, 3", "the relations before it hold for each value of the index", "each value compared"),
-    Entry(r"\qquad (\hat\omega \text{ in } \{s\}), \;\in SO(3)", "an annotation for the reader", "not compared"),
-    Entry(r"\,, \;, \quad, \left(, \Big(", "spacing and sizing", "ignored"),
+    Entry(r"\qquad (\hat\omega \text{ in } \{s\}), \;\in SO(3)", "an annotation for the reader", "not compared", fragment=True),
+    Entry(r"\,, \;, \quad, \left(, \Big(", "spacing and sizing", "ignored", fragment=True),
 )
 
 
