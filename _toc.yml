@@ -12,7 +12,7 @@ parts:
       - file: chapters/02-angular-velocity
       - file: chapters/03-matrix-exponential
       - file: chapters/04-exponential-coordinates
-      - file: chapters/05-summary
+      - file: chapters/07-summary
   - caption: Back matter
     chapters:
       - file: running-exercises
