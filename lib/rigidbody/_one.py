@@ -40,6 +40,19 @@ def vee(W):
     return (w32 - w23) / 2, (w13 - w31) / 2, (w21 - w12) / 2
 
 
+def vee_if_skew(W, tol):
+    """vee(W) when the root-sum-square of the diagonal of W and of the sums w_ij + w_ji is at most
+    ``tol`` (then every entry of (W + W^T)/2 is), else None: the common call, tested in one step.
+
+    >>> vee_if_skew(skew(1.0, 2.0, 3.0), 1e-9), vee_if_skew(IDENTITY, 0.5)
+    ((1.0, 2.0, 3.0), None)
+    """
+    w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
+    if math.hypot(w11, w22, w33, w12 + w21, w13 + w31, w23 + w32) <= tol:
+        return (w32 - w23) / 2, (w13 - w31) / 2, (w21 - w12) / 2
+    return None
+
+
 def is_skew(W, tol):
     """True when every entry of (W + W^T)/2 is within ``tol`` of zero (False on a NaN).
 

@@ -4,6 +4,7 @@ import numpy as np
 
 from . import _batch, _one
 from ._validate import (
+    _nine_floats,
     as_matrices,
     as_vectors,
     components,
@@ -14,6 +15,8 @@ from ._validate import (
     require_finite_entries,
     worst_item,
 )
+
+_NDARRAY, _FLOAT64, _array = np.ndarray, np.dtype(np.float64), np.array  # the one-matrix test, without look-ups
 
 #: How far from skew-symmetric a matrix may be before ``vee`` refuses it (absolute, per entry).
 SKEW_TOLERANCE = 1e-9
@@ -95,6 +98,13 @@ def vee(W, tol=SKEW_TOLERANCE):
     ...
     ValueError: W[1] is not skew-symmetric: |W + W^T|/2 reaches 1; expected at most 1e-09
     """
+    if W.__class__ is _NDARRAY and W.shape == (3, 3) and W.dtype is _FLOAT64:  # the common call: one float matrix
+        try:
+            v = _one.vee_if_skew(_nine_floats(W), tol)
+        except ValueError:  # not C-contiguous: read below
+            v = None
+        if v is not None:
+            return _array(v)
     W = as_matrices(W, "W")
     if W.ndim == 2:
         w = entries(W)
