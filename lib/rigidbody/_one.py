@@ -239,3 +239,34 @@ def body_velocity_matrix(R, Rdot):
     return (r11 * a11 + r21 * a21 + r31 * a31, r11 * a12 + r21 * a22 + r31 * a32, r11 * a13 + r21 * a23 + r31 * a33,
             r12 * a11 + r22 * a21 + r32 * a31, r12 * a12 + r22 * a22 + r32 * a32, r12 * a13 + r22 * a23 + r32 * a33,
             r13 * a11 + r23 * a21 + r33 * a31, r13 * a12 + r23 * a22 + r33 * a32, r13 * a13 + r23 * a23 + r33 * a33)
+
+
+def is_rotation_quick(R, tol):
+    """A sufficient test of R in SO(3) within ``tol``, in one pass: columns c1, c2 orthonormal and
+    c3 = c1 × c2 (the frame right-handed), each within tol/5 (root-sum-square of the residuals).
+
+    Then every entry of R^T R - I is at most 4 (tol/5) (1 + tol/5) < tol and det R > 0 (eq-so3);
+    False only means that the full test must decide.
+
+    >>> is_rotation_quick(IDENTITY, 1e-6), is_rotation_quick((1.0, 0, 0, 0, 1.0, 0, 0, 0, -1.0), 1e-6)
+    (True, False)
+    """
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    return math.hypot(r11 * r11 + r21 * r21 + r31 * r31 - 1, r12 * r12 + r22 * r22 + r32 * r32 - 1,
+                      r11 * r12 + r21 * r22 + r31 * r32,
+                      r21 * r32 - r31 * r22 - r13, r31 * r12 - r11 * r32 - r23, r11 * r22 - r21 * r12 - r33) <= tol / 5
+
+
+def angular_velocity_if_valid(R, Rdot, velocity_matrix, rotation_tol, tangent_tol):
+    """vee of ``velocity_matrix(R, Rdot)`` (Ṙ R^T or R^T Ṙ), when R passes :func:`is_rotation_quick`
+    within ``rotation_tol`` and the velocity matrix is skew within ``tangent_tol``; else None (the
+    caller then tests the full way and says what is wrong).
+
+    >>> angular_velocity_if_valid(IDENTITY, skew(0.0, 0.0, 2.0), spatial_velocity_matrix, 1e-6, 1e-6)
+    (0.0, 0.0, 2.0)
+    >>> angular_velocity_if_valid(IDENTITY, IDENTITY, spatial_velocity_matrix, 1e-6, 1e-6) is None
+    True
+    """
+    if not is_rotation_quick(R, rotation_tol):
+        return None
+    return vee_if_skew(velocity_matrix(R, Rdot), tangent_tol)

@@ -7,8 +7,11 @@ SO(3), R^{-1} = R^T.
 import numpy as np
 
 from . import _batch, _one
-from ._validate import as_matrices, entries, not_skew, require_finite, require_finite_entries, worst_item
+from ._validate import _nine_floats, as_matrices, entries, not_skew, require_finite, require_finite_entries, worst_item
 from .rotation import ROTATION_TOLERANCE, _require_rotation
+
+# the one-item path's names, bound once (each look-up costs a noticeable part of a call this short)
+_NDARRAY, _FLOAT64, _array, _velocity_if_valid = np.ndarray, np.dtype(np.float64), np.array, _one.angular_velocity_if_valid
 
 #: How far from skew-symmetric Ṙ R^T may be, relative to max(1, max |Ṙ|), before it is refused.
 TANGENT_TOLERANCE = 1e-6
@@ -88,6 +91,14 @@ def body_angular_velocity(R, Rdot):
 
 def _angular_velocity(R, Rdot, one_item, batch, what):
     """vee of the velocity matrix (Ṙ R^T or R^T Ṙ, computed by ``one_item`` or ``batch``), R and Ṙ tested first."""
+    if (R.__class__ is _NDARRAY and Rdot.__class__ is _NDARRAY and R.shape == Rdot.shape == (3, 3)
+            and R.dtype is _FLOAT64 and Rdot.dtype is _FLOAT64):  # the common call: two float matrices, valid
+        try:
+            v = _velocity_if_valid(_nine_floats(R), _nine_floats(Rdot), one_item, ROTATION_TOLERANCE, TANGENT_TOLERANCE)
+        except ValueError:  # not C-contiguous: read below
+            v = None
+        if v is not None:
+            return _array(v)
     R, Rdot = as_matrices(R, "R"), as_matrices(Rdot, "Rdot")
     if R.ndim == 2 and Rdot.ndim == 2:
         r = _require_rotation(R, ROTATION_TOLERANCE)

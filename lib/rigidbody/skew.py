@@ -16,7 +16,8 @@ from ._validate import (
     worst_item,
 )
 
-_NDARRAY, _FLOAT64, _array = np.ndarray, np.dtype(np.float64), np.array  # the one-matrix test, without look-ups
+# the one-matrix path's names, bound once (each look-up costs a noticeable part of a call this short)
+_NDARRAY, _FLOAT64, _array, _vee_if_skew = np.ndarray, np.dtype(np.float64), np.array, _one.vee_if_skew
 
 #: How far from skew-symmetric a matrix may be before ``vee`` refuses it (absolute, per entry).
 SKEW_TOLERANCE = 1e-9
@@ -100,7 +101,7 @@ def vee(W, tol=SKEW_TOLERANCE):
     """
     if W.__class__ is _NDARRAY and W.shape == (3, 3) and W.dtype is _FLOAT64:  # the common call: one float matrix
         try:
-            v = _one.vee_if_skew(_nine_floats(W), tol)
+            v = _vee_if_skew(_nine_floats(W), tol)
         except ValueError:  # not C-contiguous: read below
             v = None
         if v is not None:
