@@ -142,6 +142,16 @@ def _as_matrix(value):
     return value if isinstance(value, sp.MatrixBase) else sp.Matrix([[value]])
 
 
+def _aligned(value, derived):
+    """Both as matrices; a scalar 0 on one side stands for the zero matrix of the other's shape."""
+    a, b = _as_matrix(value), _as_matrix(derived)
+    if b.shape == (1, 1) and b[0, 0] == 0 and a.shape != (1, 1):
+        b = sp.zeros(*a.shape)
+    if a.shape == (1, 1) and a[0, 0] == 0 and b.shape != (1, 1):
+        a = sp.zeros(*b.shape)
+    return a, b
+
+
 @dataclass
 class Tie:
     """What a displayed equation is held to: the derived values and how to read and compare.
@@ -208,11 +218,7 @@ class Tie:
 
     def difference(self, value, derived, order):
         """(entry, residue) of the first entry where value and derived differ, or None if they agree."""
-        a, b = _as_matrix(value), _as_matrix(derived)
-        if b.shape == (1, 1) and b[0, 0] == 0 and a.shape != (1, 1):
-            b = sp.zeros(*a.shape)
-        if a.shape == (1, 1) and a[0, 0] == 0 and b.shape != (1, 1):
-            a = sp.zeros(*b.shape)
+        a, b = _aligned(value, derived)
         if a.shape != b.shape:
             return (None, f"the displayed side is {a.rows}x{a.cols}, the derived value {b.rows}x{b.cols}")
         for i in range(a.rows):
@@ -348,11 +354,7 @@ class Tie:
         return False
 
     def numeric_difference(self, value, derived, order, later):
-        a, b = _as_matrix(value), _as_matrix(derived)
-        if b.shape == (1, 1) and b[0, 0] == 0 and a.shape != (1, 1):
-            b = sp.zeros(*a.shape)
-        if a.shape == (1, 1) and a[0, 0] == 0 and b.shape != (1, 1):
-            a = sp.zeros(*b.shape)
+        a, b = _aligned(value, derived)
         if a.shape != b.shape:
             return "shape"
         tolerance = 0.5 * 10.0 ** (-self.decimals) + 1e-12 if self.decimals is not None else 1e-18
