@@ -261,6 +261,82 @@ def test_log3_tolerance_is_adjustable():
     assert np.isfinite(log3(R, tol=1e-3)).all()
 
 
+# --- log3 of rotations that exp3 did not make ----------------------------------------------
+# Every rotation has a logarithm (Euler's theorem, chapter 1), however it was built. These are built
+# with numpy alone, without the library: the rounding of another computation, and skew parts that
+# are not those of an exponential.
+
+def elementary_rotations(k, angles):
+    """Rot(e_k, angle) for each angle, from its matrix (the book's eq-rot-axes), not from rigidbody."""
+    c, s = np.cos(angles), np.sin(angles)
+    i, j = (k + 1) % 3, (k + 2) % 3
+    R = np.zeros((len(angles), 3, 3))
+    R[:, k, k] = 1.0
+    R[:, i, i], R[:, j, j], R[:, j, i], R[:, i, j] = c, c, s, -s
+    return R
+
+
+def rotations_by_qr(rng, count):
+    """The orthogonal factors of QR decompositions of random matrices, signs fixed so that det = 1."""
+    Q, upper = np.linalg.qr(rng.normal(size=(count, 3, 3)))
+    Q = Q * np.sign(np.diagonal(upper, axis1=1, axis2=2))[:, None, :]
+    Q[np.linalg.det(Q) < 0, :, 0] *= -1
+    return Q
+
+
+def euler_products(rng, count):
+    """Rot(z, a) Rot(y, b) Rot(x, c) for random angles: every rotation has this form (chapter 1)."""
+    a, b, c = rng.uniform(-np.pi, np.pi, size=(3, count))
+    return elementary_rotations(2, a) @ elementary_rotations(1, b) @ elementary_rotations(0, c)
+
+
+def near_half_turns(rng, count, gap=1e-10):
+    """Q Rot(x, pi - gap) Q^T: turns by pi - gap about the first column of a random Q, and those
+    rotation vectors."""
+    Q = rotations_by_qr(rng, count)
+    R = Q @ elementary_rotations(0, np.full(count, np.pi - gap)) @ np.swapaxes(Q, 1, 2)
+    return R, (np.pi - gap) * Q[:, :, 0]
+
+
+def scipy_random_rotations(count, seed):
+    import scipy.spatial.transform
+
+    return scipy.spatial.transform.Rotation.random(count, random_state=seed).as_matrix()
+
+
+BUILT = {
+    "QR": lambda: rotations_by_qr(np.random.default_rng(21), 300),
+    "Euler products": lambda: euler_products(np.random.default_rng(22), 300),
+    "near-pi products": lambda: near_half_turns(np.random.default_rng(23), 300)[0],
+    "scipy's random": lambda: scipy_random_rotations(300, 24),
+}
+ONE_AT_A_TIME = {"batch": log3, "one-item": lambda R: np.array([log3(item) for item in R])}
+
+
+@pytest.mark.parametrize("path", ONE_AT_A_TIME)
+@pytest.mark.parametrize("built", BUILT)
+def test_exp3_of_log3_gives_back_rotations_built_without_exp3(built, path):
+    R = BUILT[built]()
+    assert np.abs(R.swapaxes(1, 2) @ R - E).max() < 2e-15 and (np.linalg.det(R) > 0).all()
+    w = ONE_AT_A_TIME[path](R)
+    assert np.linalg.norm(w, axis=1).max() <= np.pi + 1e-15
+    assert np.abs(exp3(w) - R).max() < 4e-15
+
+
+@pytest.mark.parametrize("built", BUILT)
+def test_log3_agrees_with_scipy_on_rotations_built_without_exp3(built):
+    import scipy.spatial.transform
+
+    R = BUILT[built]()
+    by_scipy = scipy.spatial.transform.Rotation.from_matrix(R).as_rotvec()
+    assert rotation_vector_distance(log3(R), by_scipy).max() < 4e-15
+
+
+def test_log3_finds_the_axis_and_angle_of_conjugated_near_half_turns():
+    R, w = near_half_turns(np.random.default_rng(25), 300)
+    assert rotation_vector_distance(log3(R), w).max() < 1e-14
+
+
 # --- angular velocity ---------------------------------------------------------------------
 
 A_RATE, B_RATE = np.array([0.3, -0.2, 0.9]), np.array([1.1, 0.4, -0.5])
