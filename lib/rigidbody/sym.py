@@ -73,7 +73,8 @@ def reduce_unit(expr, w):
 
 
 def rotation_zyx(alpha, beta, gamma):
-    """A general rotation Rot(z, alpha) Rot(y, beta) Rot(x, gamma): every R in SO(3) has this form.
+    """A general rotation Rot(z, alpha) Rot(y, beta) Rot(x, gamma): every R in SO(3) has this form
+    (the book's prop-zyx, proved from eq-zyx-first-column and eq-fixes-x).
 
     >>> sp.simplify(rotation_zyx(*sp.symbols("a b c")).det())
     1
