@@ -2,12 +2,16 @@
 
 A comparator returns a :class:`Verdict`: ``ok``, a short ``kind`` of failure that is safe to show
 for hidden cases (it never contains the expected value), and a ``detail`` shown for public cases.
+Each comparator knows the common mistakes of its kind of answer (``mistakes``: a transposed
+rotation, a negated vector, ...); :func:`diagnose` names the one a wrong answer matches.
 
 >>> Allclose(atol=1e-9)([1.0, 2.0], np.array([1.0, 2.0])).ok
 True
 >>> v = SameRotation()(np.eye(3).tolist(), np.diag([1.0, -1.0, -1.0]))
 >>> v.ok, v.kind
 (False, 'wrong value')
+>>> SameRotation()(np.diag([1.0, -1.0, 1.0]) @ [[0, -1, 0], [1, 0, 0], [0, 0, 1]], np.array([[0., -1, 0], [1, 0, 0], [0, 0, 1]])).ok
+False
 """
 
 from dataclasses import dataclass
@@ -23,6 +27,26 @@ class Verdict:
 
 
 PASS = Verdict(True)
+
+
+@dataclass(frozen=True)
+class Mistake:
+    """A common mistake: ``answer(expected, args, master)`` is what it gives (None: not applicable here)."""
+
+    name: str
+    answer: object
+
+
+def transposed(expected, args, master):
+    return expected.T if expected.ndim == 2 and expected.shape[0] == expected.shape[1] else None
+
+
+def negated(expected, args, master):
+    return -expected if np.any(expected) else None
+
+
+TRANSPOSED = Mistake("the transpose of the answer: the inverse rotation, or a product in the wrong order", transposed)
+NEGATED = Mistake("the negative of the answer: a flipped sign (of theta, of the axis, or of a cross product)", negated)
 
 
 def as_numbers(actual, expected):
@@ -51,6 +75,8 @@ def show(x):
 class Comparator:
     """Turns the answer into numbers of the expected shape, then asks ``matches`` (ok, note)."""
 
+    mistakes = ()
+
     def __call__(self, actual, expected, atol=None):
         arr = as_numbers(actual, expected)
         if isinstance(arr, Verdict):
@@ -65,6 +91,7 @@ class Allclose(Comparator):
 
     atol: float = 1e-9
     rtol: float = 1e-7
+    mistakes: tuple = (TRANSPOSED, NEGATED)
 
     def matches(self, arr, expected, atol):
         return np.allclose(arr, expected, rtol=self.rtol, atol=atol), ""
@@ -75,6 +102,7 @@ class SameRotation(Comparator):
     """Rotations compared by R R_true^T = I (max entry error <= atol); R must also be 3x3."""
 
     atol: float = 1e-9
+    mistakes: tuple = (TRANSPOSED,)
 
     def matches(self, arr, expected, atol):
         err = np.max(np.abs(arr @ expected.T - np.eye(3)))
@@ -83,12 +111,50 @@ class SameRotation(Comparator):
 
 @dataclass(frozen=True)
 class ExponentialCoordinates(Comparator):
-    """w = omega_hat theta compared entrywise; when theta is pi (within ``pi_tol``) -w is accepted too."""
+    """w = omega_hat theta compared entrywise (over the last axis of a batch); at theta = pi
+    (within ``pi_tol``) -w is accepted too."""
 
     atol: float = 1e-7
     pi_tol: float = 1e-9
+    mistakes: tuple = (NEGATED,)
 
     def matches(self, arr, expected, atol):
-        at_pi = abs(np.linalg.norm(expected) - np.pi) <= self.pi_tol
-        ok = np.allclose(arr, expected, rtol=0, atol=atol) or (at_pi and np.allclose(arr, -expected, rtol=0, atol=atol))
-        return ok, " (or its negative, since theta = pi)" if at_pi else ""
+        at_pi = np.abs(np.linalg.norm(expected, axis=-1, keepdims=True) - np.pi) <= self.pi_tol
+        close = np.all(np.abs(arr - expected) <= atol, axis=-1, keepdims=True)
+        flipped = np.all(np.abs(arr + expected) <= atol, axis=-1, keepdims=True)
+        return bool(np.all(close | (at_pi & flipped))), " (or its negative, since theta = pi)" if at_pi.any() else ""
+
+
+@dataclass(frozen=True)
+class Choice:
+    """A conceptual question's letter: case k compares letter k of the answer (a string such as "bda")."""
+
+    mistakes: tuple = ()
+
+    def __call__(self, actual, expected, atol=None):
+        index, want = int(expected[0]), str(expected[1])
+        if not isinstance(actual, str) or not actual.isascii():
+            return Verdict(False, "not letters", f'the answer is not a string of letters such as "{"a" * (index + 1)}"')
+        letters = actual.replace(" ", "").replace(",", "").lower()
+        if len(letters) <= index:
+            return Verdict(False, "no letter", f"the answer has {len(letters)} letters; statement {index + 1} has none")
+        got = letters[index]
+        return PASS if got == want else Verdict(False, "wrong choice", f"statement {index + 1}: chose ({got})")
+
+
+def raised_verdict(result, expected_error):
+    """The Verdict of a case whose right outcome is raising ``expected_error`` (an exception's name)."""
+    error = result.get("error", "") if isinstance(result, dict) else ""
+    if error.split(":", 1)[0] == expected_error:
+        return PASS
+    if error:
+        return Verdict(False, "wrong exception", f"raised {error}, expected {expected_error} with a message saying what is wrong")
+    return Verdict(False, "no exception", f"returned a value, expected {expected_error} (this input has no right answer)")
+
+
+def diagnose(question, actual, expected, alternatives):
+    """The name of the first common mistake that ``actual`` matches (``alternatives``: their answers), or ''."""
+    for name, alternative in alternatives:
+        if alternative is not None and not question.compare(alternative, expected).ok and question.compare(actual, alternative).ok:
+            return name
+    return ""

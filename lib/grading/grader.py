@@ -17,10 +17,11 @@ import time
 import unicodedata
 
 from .notebook import nbformat_schemas, printable, read_submission
-from .reference import expected_answers
+from .compare import diagnose, raised_verdict
+from .reference import expected_answers, expected_mistakes, reference_sources
 from .sandbox.outside import Inspection, Limits, ServerPool, Session, inspect_notebook, run_question
 from .sandbox.protocol import NAME_CHARS, clip
-from .spec import exercise_ids, load_spec
+from .spec import case_points, exercise_ids, load_spec
 
 GROUPS = (("visible", "public cases"), ("after_published", "hidden cases"), ("hidden", "randomized hidden cases"))
 
@@ -40,8 +41,12 @@ def all_targets():
 
 
 def call_text(question, case):
-    args = ", ".join(json.dumps(a) for a in case.args)
-    return f"{question.name}({args})" if question.kind == "function" else question.name
+    """How a case is called, for a public case's line (the input the student can try)."""
+    if question.kind == "expression":
+        return f"{question.name} at " + ", ".join(f"{n} = {v:.6g}" for n, v in zip(question.symbols, case.args[0], strict=True))
+    if question.kind != "function":
+        return question.name
+    return f"{question.name}({', '.join(json.dumps(a) for a in case.args)})"
 
 
 def case_line(question, case, verdict_or_error):
@@ -52,29 +57,37 @@ def case_line(question, case, verdict_or_error):
     return f"  {mark}: {case.name}" + ("" if ok else f": {text}")
 
 
-def judge(question, cases, expected, run):
-    """[(ok, message)] per case; messages for hidden cases are redacted to the kind of failure."""
-    verdicts = []
-    for case, want, result in zip(cases, expected, run.results, strict=False):
-        if "error" in result or "invalid" in result:
-            text = f"raised {result['error']}" if "error" in result else f"not an answer: {result['invalid']}"
-            verdicts.append((False, clip(text)))
-            continue
+def judge_one(question, case, want, mistakes, result):
+    """(ok, message) for one case; the message of a hidden case is the kind of failure and the mistake, if named."""
+    if case.raises:
+        verdict = raised_verdict(result, case.raises)
+    elif "error" in result or "invalid" in result:
+        return False, clip(f"raised {result['error']}" if "error" in result else f"not an answer: {result['invalid']}")
+    else:
         verdict = question.compare(result.get("value"), want, atol=case.atol)
-        verdicts.append((verdict.ok, verdict.detail if case.public else verdict.kind))
-    return verdicts
+    if verdict.ok:
+        return True, ""
+    mistake = diagnose(question, result.get("value"), want, mistakes) if verdict.kind == "wrong value" else ""
+    hint = f" (this looks like {mistake})" if mistake else ""
+    return False, (verdict.detail if case.public else verdict.kind) + hint
 
 
-def group_test(question, n_cases, visibility, label, cases, verdicts, header):
-    """The Gradescope test of one visibility group of a question (``n_cases``: all its cases)."""
+def judge(question, cases, expected, mistakes, run):
+    """[(ok, message)] per case; messages for hidden cases are redacted to the kind of failure."""
+    return [judge_one(question, case, want, wrong, result)
+            for case, want, wrong, result in zip(cases, expected, mistakes, run.results, strict=False)]
+
+
+def group_test(question, points, visibility, label, cases, verdicts, header):
+    """The Gradescope test of one visibility group of a question (``points``: its cases' hundredths)."""
     passed = sum(ok for ok, _ in verdicts)
     lines = [header] if header else []
     lines.append(f"{passed} of {len(cases)} {label} passed.")
     lines += [case_line(question, case, verdict) for case, verdict in zip(cases, verdicts, strict=False)]
     return {
         "name": f"{question.id} {question.name}: {label}",
-        "score": round(question.points * passed / n_cases, 6),
-        "max_score": round(question.points * len(cases) / n_cases, 6),
+        "score": sum(p for p, (ok, _) in zip(points, verdicts, strict=True) if ok) / 100,
+        "max_score": sum(points) / 100,
         "status": "passed" if passed == len(cases) else "failed",
         "output": "\n".join(lines),
         "visibility": visibility,
@@ -103,33 +116,50 @@ def not_found_message(question, inspection):
             f"{shown or 'none'}). Keep the name the exercise gives.{lookalike_note(inspection.unusual)}")
 
 
-def grade_group(question, cases, expected, inspection, session, limits):
+def references_for(spec, question):
+    """The master's versions of the earlier questions' functions (the child binds those the target uses)."""
+    return {name: [list(st) for st in reference_sources(spec.exercise, name)] for name in spec.earlier_functions(question)}
+
+
+def replaced_note(run, references):
+    names = [n for n in run.replaced if n in references]
+    if not names:
+        return ""
+    listed = ", ".join(f"`{n}`" for n in names)
+    return (f"graded with the book's {listed} in place of yours (an earlier question's), "
+            "so that a mistake there costs only that question")
+
+
+def grade_group(spec, question, cases, expected, mistakes, inspection, session, limits):
     """(verdicts, header) for one visibility group of a question, run in its own child."""
     notes = inspection.notes + inspection.problems
     if question.name not in inspection.defined:
         return [(False, "not found")] * len(cases), not_found_message(question, inspection)
-    run = run_question(session, inspection.cells, question.name, question.kind, [list(c.args) for c in cases], limits)
-    notes = notes + run.problems
+    references = references_for(spec, question)
+    run = run_question(session, inspection.cells, question.name, question.kind, [list(c.args) for c in cases], limits,
+                       question.symbols, references)
+    notes = notes + run.problems + ([note] if (note := replaced_note(run, references)) else [])
     if run.failure:
         return [(False, run.failure)] * len(cases), "\n".join([*notes, run.failure])
     if run.missing:
         notes.append(f"{question.name} was not defined when the code ran (see the errors above).")
         return [(False, "not defined")] * len(cases), "\n".join(notes)
-    return judge(question, cases, expected, run), "\n".join(notes)
+    return judge(question, cases, expected, mistakes, run), "\n".join(notes)
 
 
 def grade_questions(spec, inspection, session, limits):
     """Every question's tests, in spec order; children run group by group (visible ones first)."""
-    expected = expected_answers(spec.exercise)
+    expected, mistakes = expected_answers(spec.exercise), expected_mistakes(spec.exercise)
     tests = {}
     for visibility, label in GROUPS:
         for q in spec.questions:
-            cases = q.all_cases()
+            cases, points = q.all_cases(), case_points(q)
             idx = [i for i, c in enumerate(cases) if c.visibility == visibility]
             if idx:
-                group = [cases[i] for i in idx]
-                verdicts, header = grade_group(q, group, [expected[q.id][i] for i in idx], inspection, session, limits)
-                tests[q.id, visibility] = group_test(q, len(cases), visibility, label, group, verdicts, header)
+                verdicts, header = grade_group(spec, q, [cases[i] for i in idx], [expected[q.id][i] for i in idx],
+                                               [mistakes[q.id][i] for i in idx], inspection, session, limits)
+                tests[q.id, visibility] = group_test(q, [points[i] for i in idx], visibility, label, [cases[i] for i in idx],
+                                                     verdicts, header)
     return [tests[q.id, v] for q in spec.questions for v, _ in GROUPS if (q.id, v) in tests]
 
 
@@ -137,11 +167,12 @@ def failed_everywhere(spec, message):
     """Every question listed, each of its tests failed with ``message``."""
     tests = []
     for q in spec.questions:
-        cases = q.all_cases()
+        cases, points = q.all_cases(), case_points(q)
         for visibility, label in GROUPS:
-            group = [c for c in cases if c.visibility == visibility]
-            if group:
-                tests.append(group_test(q, len(cases), visibility, label, group, [(False, "not graded")] * len(group), message))
+            idx = [i for i, c in enumerate(cases) if c.visibility == visibility]
+            if idx:
+                tests.append(group_test(q, [points[i] for i in idx], visibility, label, [cases[i] for i in idx],
+                                        [(False, "not graded")] * len(idx), message))
     return tests
 
 
@@ -195,7 +226,7 @@ def grade_notebook(path, exercise=None, limits=None, pool=None):
 
 def finish(start, tests, max_score, output, graded_as=""):
     """The results.json dict; every text printable and cut to OUTPUT_CHARS."""
-    score = round(sum(t["score"] for t in tests), 2)
+    score = sum(round(t["score"] * 100) for t in tests) / 100
     summary = f"Score {score:g} of {max_score:g}{graded_as}." + (f"\n{output}" if output else "")
     tests = [{key: printable(clip(value, OUTPUT_CHARS)) if isinstance(value, str) else value for key, value in t.items()}
              for t in tests]

@@ -2,7 +2,9 @@
 
 The master's code cells are taken exactly as a submission's are (imports, functions, constants;
 see :mod:`grading.extract`) and executed once per exercise; each case's expected value is the
-master's function applied to the case's inputs. Nothing is hard-coded.
+master's answer on the case's inputs. Nothing is hard-coded. The master's source of each function
+is also what replaces a submission's earlier answers when a later question is graded
+(:func:`reference_sources`: no cascade of one mistake through later questions).
 """
 
 import builtins
@@ -18,29 +20,84 @@ from .spec import load_spec
 
 
 @functools.cache
-def master_namespace(exercise):
-    """The namespace of the master's code for ``exercise`` (functions and constants by name)."""
+def master_program(exercise):
     path = master_path(exercise)
     nb, error = read_notebook(path)
     if error:
         raise RuntimeError(f"the solution master {path} cannot be read: {error}")
-    program = extract(code_cells(nb))
+    return extract(code_cells(nb))
+
+
+@functools.cache
+def master_namespace(exercise):
+    """The namespace of the master's code for ``exercise`` (functions and constants by name)."""
     namespace = {"__name__": "__master__", "__builtins__": builtins}
-    for st in program.statements:
-        exec(compile("\n" * (st.lineno - 1) + st.source, f"{path.name} {st.filename}", "exec"), namespace)
+    for st in master_program(exercise).statements:
+        exec(compile("\n" * (st.lineno - 1) + st.source, f"{master_path(exercise).name} {st.filename}", "exec"), namespace)
     return namespace
 
 
+def evaluate_expression(value, symbols, point):
+    """A SymPy expression or matrix (trusted: the master's) at ``point``, a value per symbol name, as floats."""
+    import sympy
+
+    by_name = {s.name: s for s in value.free_symbols}
+    return np.array(value.subs({by_name[n]: v for n, v in zip(symbols, point, strict=True) if n in by_name}).evalf(),
+                    dtype=float)
+
+
 def answer(namespace, question, case):
-    """What the master gives for one case, as a float array."""
+    """What the master gives for one case: a float array, (index, letter) for a choice, None for an error."""
     obj = namespace[question.name]
-    value = obj(*[as_argument(a) for a in case.args]) if question.kind == "function" else obj
+    if question.kind == "choices":
+        return (case.args[0], str(obj)[case.args[0]])
+    if question.kind == "expression":
+        return evaluate_expression(obj, question.symbols, case.args[0])
+    if question.kind == "value":
+        return np.asarray(obj, dtype=float)
+    try:
+        value = obj(*[as_argument(a) for a in case.args])
+    except Exception as exc:
+        if case.raises and type(exc).__name__ == case.raises:
+            return None
+        raise
+    if case.raises:
+        raise AssertionError(f"{question.id} {case.name}: the master returned a value, the case says {case.raises}")
     return np.asarray(value, dtype=float)
+
+
+def mistake_answers(namespace, question, case, expected):
+    """[(name, what the mistake gives)] for one case (None where a mistake does not apply)."""
+    if expected is None or question.kind == "choices":
+        return []
+    args = tuple(as_argument(a) for a in case.args)
+    found = []
+    for mistake in question.all_mistakes():
+        try:
+            alternative = mistake.answer(expected, args, namespace)
+        except Exception:  # a mistake that cannot be made for these arguments
+            alternative = None
+        found.append((mistake.name, None if alternative is None else np.asarray(alternative, dtype=float)))
+    return found
 
 
 @functools.cache
 def expected_answers(exercise):
-    """{question id: [expected array per case]} for every case of the exercise's spec."""
+    """{question id: [expected answer per case]} for every case of the exercise's spec."""
     spec = load_spec(exercise)
     namespace = master_namespace(exercise)
     return {q.id: [answer(namespace, q, c) for c in q.all_cases()] for q in spec.questions}
+
+
+@functools.cache
+def expected_mistakes(exercise):
+    """{question id: [[(mistake, its answer)] per case]}: what the common mistakes give, for naming them."""
+    spec, namespace, expected = load_spec(exercise), master_namespace(exercise), expected_answers(exercise)
+    return {q.id: [mistake_answers(namespace, q, c, e) for c, e in zip(q.all_cases(), expected[q.id], strict=True)]
+            for q in spec.questions}
+
+
+@functools.cache
+def reference_sources(exercise, name):
+    """The master's statements that define function ``name`` (with what it needs), as [(source, filename, line)]."""
+    return tuple((st.source, f"<reference {name}>", st.lineno) for st in master_program(exercise).needed_by(name))

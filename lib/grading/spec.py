@@ -1,34 +1,54 @@
 """What an exercise grades: questions, their cases (public, hidden, randomized) and how to compare.
 
-One spec module per exercise (``grading.specs.exNN_name``) defines ``EXERCISE`` and
-``QUESTIONS``. Expected values are never written here: they are computed from the solution
-master (see :mod:`grading.reference`).
+One spec module per exercise (``grading/specs/exNN_name.py``) defines ``EXERCISE`` and
+``QUESTIONS``; the modules are discovered, not listed. Expected values are never written here:
+they are computed from the solution master (see :mod:`grading.reference`).
+
+A question asks for one of four kinds of answer:
+
+- ``function``: the student's function, called on each case's arguments (``Case.raises`` names
+  the exception a case must raise instead, e.g. a zero axis);
+- ``value``: a variable (a matrix), looked up once;
+- ``expression``: a SymPy expression or matrix in the question's ``symbols``; each case is a point
+  (a value per symbol) at which the sandbox's child evaluates it, so only numbers come back;
+- ``choices``: a string of letters, one per statement of a conceptual question; case k grades
+  letter k.
 
 >>> q = Question("q1", "skew", points=2, cases=[Case("x axis", ([1, 0, 0],), visibility="visible")])
 >>> [c.name for c in q.all_cases()], q.public_cases()[0].visibility
 (['x axis'], 'visible')
+>>> case_points(Question("q2", "f", points=2, cases=[Case(str(k)) for k in range(7)]))
+[29, 29, 29, 29, 28, 28, 28]
 """
 
 import importlib
+import pkgutil
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .compare import Allclose
+from .compare import Allclose, Mistake  # noqa: F401 - Mistake: for the specs
 
 #: Gradescope visibilities. "visible" cases are the public ones, run by check() too.
 VISIBILITIES = ("visible", "after_published", "hidden")
 
+#: The kinds of answer a question asks for (see the module's docstring).
+KINDS = ("function", "value", "expression", "choices")
+
 
 @dataclass(frozen=True)
 class Case:
-    """One call of the student's function (or one look-up of a value): its arguments and visibility."""
+    """One call of the student's function (or one look-up of a value): its arguments and visibility.
+
+    ``raises``: the name of the exception the call must raise (then there is no expected value).
+    """
 
     name: str
     args: tuple = ()
     visibility: str = "after_published"
     atol: float | None = None
+    raises: str | None = None
 
     def __post_init__(self):
         if self.visibility not in VISIBILITIES:
@@ -54,7 +74,12 @@ class RandomCases:
 
 @dataclass(frozen=True)
 class Question:
-    """A graded question: the student's function ``name`` (or a value, kind="value"), its points and cases."""
+    """A graded question: the student's ``name`` of a ``kind`` (see the module), its points and cases.
+
+    ``symbols``: the names an expression may use, in the order of each case's point.
+    ``mistakes``: common mistakes to name (:class:`grading.compare.Mistake`: what the mistake gives for a
+    case, from the expected value, the arguments or the master's namespace), besides those its comparator knows.
+    """
 
     id: str
     name: str
@@ -64,6 +89,14 @@ class Question:
     compare: object = Allclose()
     kind: str = "function"
     title: str = ""
+    symbols: tuple = ()
+    mistakes: tuple = ()
+
+    def __post_init__(self):
+        if self.kind not in KINDS:
+            raise ValueError(f"question {self.id}: kind must be one of {KINDS}; got {self.kind!r}")
+        if round(self.points * 100) != self.points * 100:
+            raise ValueError(f"question {self.id}: points are whole hundredths; got {self.points!r}")
 
     def all_cases(self):
         drawn = self.random.cases() if self.random else []
@@ -71,6 +104,18 @@ class Question:
 
     def public_cases(self):
         return [c for c in self.all_cases() if c.public]
+
+    def all_mistakes(self):
+        return tuple(getattr(self.compare, "mistakes", ())) + tuple(self.mistakes)
+
+
+def case_points(question):
+    """Each case's points in hundredths (integers summing exactly to the question's points).
+
+    The hundredths are shared out evenly; the first cases get one more where they do not divide.
+    """
+    n, total = len(question.all_cases()), round(question.points * 100)
+    return [total // n + (1 if k < total % n else 0) for k in range(n)]
 
 
 @dataclass(frozen=True)
@@ -84,9 +129,19 @@ class Spec:
                 return q
         raise KeyError(f"exercise {self.exercise} has no question {qid!r}; it has {', '.join(q.id for q in self.questions)}")
 
+    def earlier_functions(self, question):
+        """The functions that the questions before ``question`` ask for (their references replace them)."""
+        names = []
+        for q in self.questions:
+            if q is question:
+                break
+            if q.kind == "function":
+                names.append(q.name)
+        return names
+
     @property
     def max_score(self):
-        return sum(q.points for q in self.questions)
+        return sum(round(q.points * 100) for q in self.questions) / 100
 
 
 def module_name(exercise):
@@ -99,14 +154,14 @@ def module_name(exercise):
 
 
 def exercise_ids():
-    """Every exercise that has a spec, in order.
+    """Every exercise that has a spec module in grading/specs/, in order (found, not listed).
 
     >>> exercise_ids()[0]
     'ex01-rigid-bodies'
     """
     from . import specs
 
-    return list(specs.EXERCISES)
+    return sorted(m.name.replace("_", "-") for m in pkgutil.iter_modules(specs.__path__) if m.name.startswith("ex"))
 
 
 def load_spec(exercise):
@@ -114,4 +169,6 @@ def load_spec(exercise):
     if exercise not in exercise_ids():
         raise ValueError(f"unknown exercise {exercise!r}; expected one of: {', '.join(exercise_ids())}")
     module = importlib.import_module(module_name(exercise))
+    if module.EXERCISE != exercise:
+        raise ValueError(f"{module.__name__} says EXERCISE = {module.EXERCISE!r}; its file name says {exercise!r}")
     return Spec(module.EXERCISE, list(module.QUESTIONS))

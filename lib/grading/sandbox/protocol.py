@@ -15,8 +15,9 @@ Control messages::
 The request (its fd holds one JSON line; an ``inspect`` request is followed by the notebook's bytes)::
 
     {"job": "inspect", "targets": [NAME, ...], "schemas": {MINOR: SCHEMA}, "limits": LIMITS}
-    {"job": "run", "cells": [SOURCE, ...], "target": NAME, "kind": "function" | "value",
-     "cases": [[ARG, ...], ...], "limits": LIMITS}
+    {"job": "run", "cells": [SOURCE, ...], "target": NAME, "kind": "function" | "value" | "expression" | "choices",
+     "cases": [[ARG, ...], ...], "symbols": [NAME, ...], "limits": LIMITS,
+     "references": {NAME: [[SOURCE, FILENAME, LINE], ...]}}
     LIMITS = {"cpu_seconds": 5, "memory_bytes": 2147483648}
 
 The reply (the child writes one JSON document to its reply fd)::
@@ -24,8 +25,12 @@ The reply (the child writes one JSON document to its reply fd)::
     inspect  {"error": "why the notebook cannot be read"}   or
              {"exercise": ID or null, "notes": [...], "cells": [SOURCE, ...], "problems": [...],
               "defined": [NAME, ...], "names": [NAME, ...], "name_count": N, "unusual": [NAME, ...]}
-    run      {"problems": [...], "missing": BOOL, "results": [{"value": NUMBERS} | {"error": TEXT}
-              | {"invalid": TEXT}, one per case]}
+    run      {"problems": [...], "missing": BOOL, "replaced": [NAME, ...], "results": [{"value": NUMBERS | TEXT}
+              | {"error": TEXT} | {"invalid": TEXT}, one per case]}
+
+An expression's value is the numbers it takes at a case's point (SymPy runs in the child, never in
+the grader); a conceptual question's value is its string of letters; "replaced" names the earlier
+questions' functions that the master's ``references`` stood in for.
     either   {"confine_error": "..."} with exit code CONFINE_FAILED: the child ran nothing
 
 The grader trusts none of it: :func:`check_run_reply` and :func:`check_inspect_reply` check shapes
@@ -126,9 +131,10 @@ def check_run_reply(reply, n_cases):
             key = "error" if "error" in r else "invalid"
             cut.append({key: clip(r[key])})
         else:
-            cut.append({"value": r.get("value")})
+            value = r.get("value")
+            cut.append({"value": clip(value, 100) if isinstance(value, str) else value})
     return {"problems": _strings(reply.get("problems"), 2 * SHOWN_PROBLEMS, TEXT_CHARS), "missing": missing,
-            "results": cut}
+            "results": cut, "replaced": _strings(reply.get("replaced"), 10, NAME_CHARS)}
 
 
 def check_inspect_reply(reply):

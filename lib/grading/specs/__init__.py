@@ -1,3 +1,2 @@
-"""One spec per exercise; the exercise ids, in the book's order."""
-
-EXERCISES = ("ex01-rigid-bodies", "ex02-angular-velocity", "ex03-matrix-exponential", "ex04-exponential-coordinates")
+"""One spec module per exercise, ``exNN_name.py`` for the exercise ``exNN-name``: found by
+:func:`grading.spec.exercise_ids`, so adding a file adds the exercise (README: "Adding an exercise")."""

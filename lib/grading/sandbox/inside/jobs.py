@@ -34,6 +34,10 @@ from ..policy import PR_SET_PDEATHSIG
 #: numpy, not the book's rigidbody, scipy or sympy, which would answer the questions).
 ALLOWED_PACKAGES = ("numpy",)
 
+#: Packages the server loads for some jobs only: SymPy, for questions whose answer is an expression.
+#: Every other job forgets them before it runs code (an import of them is then refused).
+PRELOADED_EXTRAS = ("sympy", "mpmath")
+
 #: What a failed import is told.
 IMPORT_RULE = ("while grading, code can import only numpy and Python's standard library (math, cmath, functools, "
                "itertools, ...); the exercises' rules ask for numpy, not rigidbody")
@@ -50,6 +54,8 @@ class OnlyAllowedPackages(importlib.abc.MetaPathFinder):
 
     def find_spec(self, name, path=None, target=None):
         top = name.partition(".")[0]
+        if top in PRELOADED_EXTRAS and top in sys.modules:  # loaded for this job: its lazy submodules
+            return None
         if top not in sys.stdlib_module_names and top not in ALLOWED_PACKAGES:
             raise ModuleNotFoundError(f"No module named {name!r}", name=name)
         return None
@@ -149,11 +155,72 @@ def describe(exc):
     return f"{protocol.clip(type(exc).__name__, 100)}: {protocol.clip(exc, 500)}{where}{rule}"
 
 
+def bind_references(request, namespace, needed):
+    """Put the master's version of each earlier question's function that the target needs into ``namespace``.
+
+    Each reference runs in a namespace of its own (its helpers never replace the submission's);
+    only its function is bound. Returns the names bound.
+    """
+    bound = {}
+    for name, statements in request.get("references", {}).items():
+        if name not in needed:
+            continue
+        own = {"__name__": "__reference__", "__builtins__": builtins}
+        for source, filename, lineno in statements:
+            exec(compile(ast.increment_lineno(ast.parse(source, filename), lineno - 1), filename, "exec"), own)
+        bound[name] = own[name]
+    namespace.update(bound)
+    return bound
+
+
+def expression_values(value, symbols, points):
+    """A SymPy expression (or matrix) evaluated at each point: [{"value": numbers} or {"invalid": why}]."""
+    import sympy
+
+    if not isinstance(value, (sympy.Basic, sympy.MatrixBase)):
+        raise TypeError(f"the answer is a {type(value).__name__}, expected a SymPy expression or Matrix in {', '.join(symbols)}")
+    by_name = {}
+    for s in value.free_symbols:
+        by_name.setdefault(getattr(s, "name", str(s)), s)
+    unknown = sorted(set(by_name) - set(symbols))
+    if unknown:
+        raise TypeError(f"the answer uses {', '.join(protocol.clip(n, protocol.NAME_CHARS) for n in unknown[:5])}, "
+                        f"which the question does not define (it defines {', '.join(symbols)})")
+    function = sympy.lambdify([by_name.get(n, sympy.Symbol(n)) for n in symbols], value, modules="numpy")
+    results = []
+    for point in points:
+        try:
+            results.append({"value": to_json(np.asarray(function(*point), dtype=complex))})
+        except BaseException as exc:
+            results.append({"invalid": protocol.clip(describe(exc), 300)})
+    return results
+
+
+def letters(value):
+    """A conceptual question's answer: a short string, as it is."""
+    if not isinstance(value, str):
+        raise TypeError(f"the answer is a {type(value).__name__}, expected a string of letters such as \"ab\"")
+    return protocol.clip(value, 100)
+
+
+def hide_unlisted_packages(allowed):
+    """Forget loaded packages this job may not use (sympy, loaded by the server for the expression jobs)."""
+    for name in [m for m in sys.modules if m.partition(".")[0] in PRELOADED_EXTRAS and m.partition(".")[0] not in allowed]:
+        del sys.modules[name]
+
+
 def run(request):
     """Run the statements the target needs, then the target on each case."""
-    statements = extract(request["cells"]).needed_by(request["target"])
+    kind, target = request["kind"], request["target"]
+    hide_unlisted_packages(ALLOWED_PACKAGES + (PRELOADED_EXTRAS if kind == "expression" else ()))
+    statements = extract(request["cells"]).needed_by(target)
+    needed = set().union(*(st.uses for st in statements)) if statements else set()
     namespace = {"__name__": "__submission__", "__builtins__": builtins}
     problems = []
+    try:
+        references = bind_references(request, namespace, needed - {target})
+    except BaseException as exc:  # the master's code: never expected to fail
+        return {"problems": [f"the reference functions could not be set up: {describe(exc)}"], "missing": True, "results": []}
     for st in statements:
         linecache.cache[st.filename] = (len(st.source), None, st.source.splitlines(True), st.filename)
         try:
@@ -163,21 +230,29 @@ def run(request):
         except BaseException as exc:
             if len(problems) < 2 * protocol.SHOWN_PROBLEMS:
                 problems.append(f"{st.filename} line {st.lineno} failed: {describe(exc)}")
-    target, results = request["target"], []
-    if target not in namespace:
-        return {"problems": problems, "missing": True, "results": []}
+        namespace.update({name: references[name] for name in st.names if name in references})
+    reply = {"problems": problems, "missing": target not in namespace, "results": [], "replaced": sorted(references)}
+    if reply["missing"]:
+        return reply
+    obj = namespace[target]
+    if kind in ("expression", "choices"):
+        try:
+            reply["results"] = (expression_values(obj, request["symbols"], [args[0] for args in request["cases"]])
+                                if kind == "expression" else [{"value": letters(obj)}] * len(request["cases"]))
+        except BaseException as exc:
+            reply["results"] = [{"invalid": protocol.clip(exc, 300)}] * len(request["cases"])
+        return reply
     for args in request["cases"]:
         try:
-            obj = namespace[target]
-            value = obj(*[as_argument(a) for a in args]) if request["kind"] == "function" else obj
+            value = obj(*[as_argument(a) for a in args]) if kind == "function" else obj
         except BaseException as exc:
-            results.append({"error": describe(exc)})
+            reply["results"].append({"error": describe(exc)})
             continue
         try:
-            results.append({"value": to_json(value)})
+            reply["results"].append({"value": to_json(value)})
         except BaseException as exc:
-            results.append({"invalid": protocol.clip(exc, 300)})
-    return {"problems": problems, "missing": False, "results": results}
+            reply["results"].append({"invalid": protocol.clip(exc, 300)})
+    return reply
 
 
 def write_reply(reply):

@@ -42,6 +42,14 @@ def drop_privileges(uid):
         raise PermissionError(f"could not become uid {uid}")
 
 
+def warm_up_sympy():
+    """Load SymPy and what lambdify loads on first use (a chroot hides the disk from later imports)."""
+    import sympy
+
+    x = sympy.Symbol("x")
+    sympy.lambdify([x], sympy.Matrix([[sympy.sin(x) * sympy.sqrt(x), sympy.atan2(x, 1) + sympy.exp(x)]]), modules="numpy")(0.5)
+
+
 def preload():
     """Import what children use: numpy and the allowed modules, the child's own code and its schema checker."""
     import importlib
@@ -50,6 +58,7 @@ def preload():
         importlib.import_module(name)
     import fastjsonschema  # noqa: F401
 
+    warm_up_sympy()
     from . import jobs  # noqa: F401 - with it extract, notebook and fastjsonschema
 
 

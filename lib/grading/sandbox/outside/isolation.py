@@ -41,7 +41,7 @@ UID_BASE, UID_COUNT = 61000, 4000
 PASSED_ENV = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
 
 #: Packages the server imports besides the standard library (and numpy.libs: numpy's bundled libraries).
-SITE_PACKAGES = ("numpy", "fastjsonschema")
+SITE_PACKAGES = ("numpy", "fastjsonschema", "sympy", "mpmath")
 
 #: The grader's files the sandbox needs (relative to the folder holding the grading package).
 CHILD_FILES = ("grading/__init__.py", "grading/arguments.py", "grading/extract.py", "grading/notebook.py", "grading/sandbox/__init__.py",

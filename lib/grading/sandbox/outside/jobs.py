@@ -21,6 +21,7 @@ class Run:
     problems: list = field(default_factory=list)
     missing: bool = False
     failure: str = ""
+    replaced: list = field(default_factory=list)
 
 
 @dataclass
@@ -122,10 +123,12 @@ def inspect_notebook(session, data, targets, schemas, limits=None):
     return Inspection(**checked)
 
 
-def run_question(session, cells, target, kind, cases, limits=None):
-    """Run ``target`` (a function on each case's args, or a value) on the code ``cells`` in a child; a Run."""
+def run_question(session, cells, target, kind, cases, limits=None, symbols=(), references=None):
+    """Run ``target`` (a function on each case's args, a value, an expression at each point, letters) on the
+    code ``cells`` in a child; a Run. ``references``: {name: the master's statements} to stand in for names."""
     limits = limits or Limits()
     request = protocol.request_bytes({"job": "run", "cells": cells, "target": target, "kind": kind, "cases": cases,
+                                      "symbols": list(symbols), "references": references or {},
                                       "limits": limits.as_request()})
     reply, failure = reply_of(session.job(request, limits.wall_seconds), limits)
     if failure:
@@ -133,4 +136,4 @@ def run_question(session, cells, target, kind, cases, limits=None):
     checked = protocol.check_run_reply(reply, len(cases))
     if checked is None:
         return Run(failure=describe_exit(0, limits))
-    return Run(checked["results"], checked["problems"], checked["missing"])
+    return Run(checked["results"], checked["problems"], checked["missing"], replaced=checked["replaced"])
