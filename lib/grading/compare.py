@@ -69,7 +69,12 @@ def as_numbers(actual, expected):
 
 
 def show(x):
-    return np.array2string(np.asarray(x, dtype=float), precision=6, suppress_small=True, separator=", ")
+    """Numbers as a student reads them: six significant digits, tiny ones too (1e-09, not 0.).
+
+    >>> show([1e-9, 2.0])
+    '[1e-09, 2]'
+    """
+    return np.array2string(np.asarray(x, dtype=float), separator=", ", formatter={"float_kind": lambda v: f"{v:.7g}"})
 
 
 class Comparator:
@@ -82,7 +87,10 @@ class Comparator:
         if isinstance(arr, Verdict):
             return arr
         ok, note = self.matches(arr, expected, self.atol if atol is None else atol)
-        return PASS if ok else Verdict(False, "wrong value", f"got {show(arr)}, expected {show(expected)}{note}")
+        if ok:
+            return PASS
+        gap = f" (largest difference {np.max(np.abs(arr - expected)):.2g})" if not note else ""
+        return Verdict(False, "wrong value", f"got {show(arr)}, expected {show(expected)}{note}{gap}")
 
 
 @dataclass(frozen=True)
@@ -152,9 +160,10 @@ def raised_verdict(result, expected_error):
     return Verdict(False, "no exception", f"returned a value, expected {expected_error} (this input has no right answer)")
 
 
-def diagnose(question, actual, expected, alternatives):
+def diagnose(question, actual, expected, alternatives, atol=None):
     """The name of the first common mistake that ``actual`` matches (``alternatives``: their answers), or ''."""
     for name, alternative in alternatives:
-        if alternative is not None and not question.compare(alternative, expected).ok and question.compare(actual, alternative).ok:
+        if (alternative is not None and not question.compare(alternative, expected, atol=atol).ok
+                and question.compare(actual, alternative, atol=atol).ok):
             return name
     return ""

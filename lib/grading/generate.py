@@ -1,6 +1,11 @@
 """Exercises from solution masters: each ``### BEGIN SOLUTION`` ... ``### END SOLUTION`` region
 becomes one ``raise NotImplementedError(...)`` line at the region's indentation, outputs are
-cleared, and the cells that now raise are tagged ``raises-exception``.
+cleared, the cells that now raise are tagged ``raises-exception``, and each equation reference
+{eq}`label` becomes the book's number with a link (:mod:`grading.equations`).
+
+Beside the exercises, :func:`write_public_cases` writes ``grading/public/<exercise>.json``: the
+public cases with their expected answers (and what the common mistakes give for them), so that
+``check()`` works wherever the package is installed, without the masters.
 
 >>> print(blank_regions("def f(x):\\n    ### BEGIN SOLUTION\\n    return x\\n    ### END SOLUTION\\n")[0])
 def f(x):
@@ -10,11 +15,16 @@ def f(x):
 
 import ast
 import copy
+import json
 from pathlib import Path
 
 import nbformat
 
+from .equations import link_equations, numbering
 from .extract import defined_names
+
+#: Where the public cases ship, inside the package.
+PUBLIC = Path(__file__).parent / "public"
 
 BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
 RAISES = "raises-exception"
@@ -73,6 +83,8 @@ def exercise_from_master(master):
     """The exercise notebook (a new object) for a master notebook."""
     nb = copy.deepcopy(master)
     for cell in nb.cells:
+        if cell.cell_type == "markdown":
+            cell.source = link_equations(cell.source, numbering())
         if cell.cell_type != "code":
             continue
         source, top_level = blank_regions(cell.source)
@@ -89,12 +101,39 @@ def exercise_from_master(master):
     return nb
 
 
-def generate(solutions, exercises):
-    """Write exercises/<id>.ipynb for every solutions/<id>.ipynb; the paths written."""
+def as_json(value):
+    return value.tolist() if hasattr(value, "tolist") else value
+
+
+def public_cases(exercise):
+    """The public cases of an exercise as check() reads them: arguments, expected answer, mistakes' answers."""
+    from .reference import expected_answers, expected_mistakes
+    from .spec import load_spec
+
+    spec, expected, mistakes = load_spec(exercise), expected_answers(exercise), expected_mistakes(exercise)
+    questions = {}
+    for q in spec.questions:
+        cases = [{"name": c.name, "args": list(c.args), "atol": c.atol, "raises": c.raises, "expected": as_json(e),
+                  "mistakes": [[name, as_json(m)] for name, m in wrong if m is not None]}
+                 for c, e, wrong in zip(q.all_cases(), expected[q.id], mistakes[q.id], strict=True) if c.public]
+        questions[q.id] = {"name": q.name, "kind": q.kind, "letters": len(q.all_cases()) if q.kind == "choices" else None,
+                           "cases": cases}
+    return {"exercise": exercise, "questions": questions}
+
+
+def public_text(exercise):
+    return json.dumps(public_cases(exercise), indent=1, sort_keys=True) + "\n"
+
+
+def generate(solutions, exercises, public=PUBLIC):
+    """Write exercises/<id>.ipynb for every solutions/<id>.ipynb, and its public cases; the paths written."""
     written = []
+    Path(public).mkdir(exist_ok=True)
     for master_path in sorted(Path(solutions).glob("*.ipynb")):
         master = nbformat.read(master_path, as_version=4)
         target = Path(exercises) / master_path.name
         nbformat.write(exercise_from_master(master), target)
-        written.append(target)
+        cases = Path(public) / f"{master_path.stem}.json"
+        cases.write_text(public_text(master_path.stem))
+        written += [target, cases]
     return written

@@ -40,20 +40,11 @@ def all_targets():
     return tuple(sorted({q.name for e in exercise_ids() for q in load_spec(e).questions}))
 
 
-def call_text(question, case):
-    """How a case is called, for a public case's line (the input the student can try)."""
-    if question.kind == "expression":
-        return f"{question.name} at " + ", ".join(f"{n} = {v:.6g}" for n, v in zip(question.symbols, case.args[0], strict=True))
-    if question.kind != "function":
-        return question.name
-    return f"{question.name}({', '.join(json.dumps(a) for a in case.args)})"
-
-
 def case_line(question, case, verdict_or_error):
     ok, text = verdict_or_error
     mark = "passed" if ok else "FAILED"
     if case.public:
-        return f"  {mark}: {case.name}: {call_text(question, case)}" + ("" if ok else f"\n      {text}")
+        return f"  {mark}: {case.name}: {question.call_text(case.args)}" + ("" if ok else f"\n      {text}")
     return f"  {mark}: {case.name}" + ("" if ok else f": {text}")
 
 
@@ -67,7 +58,7 @@ def judge_one(question, case, want, mistakes, result):
         verdict = question.compare(result.get("value"), want, atol=case.atol)
     if verdict.ok:
         return True, ""
-    mistake = diagnose(question, result.get("value"), want, mistakes) if verdict.kind == "wrong value" else ""
+    mistake = diagnose(question, result.get("value"), want, mistakes, case.atol) if verdict.kind == "wrong value" else ""
     hint = f" (this looks like {mistake})" if mistake else ""
     return False, (verdict.detail if case.public else verdict.kind) + hint
 

@@ -1,14 +1,90 @@
 """``check("q1")``: a student's self-check on the public cases, in the student's own kernel.
 
 A convenience only: it runs in the kernel the student controls. Grading runs elsewhere, on
-more cases, in confined child processes (:mod:`grading.grader`).
+more cases, in confined child processes (:mod:`grading.grader`). The public cases and their
+expected answers ship inside the package (``grading/public/<exercise>.json``, written by
+``make exercises``), so a notebook works in any folder, with only the package installed.
 """
 
+import functools
 import inspect
+import json
+from importlib import resources
+
+import numpy as np
 
 from .arguments import as_argument
-from .reference import expected_answers
+from .compare import Verdict, diagnose, raised_verdict
 from .spec import load_spec
+
+
+@functools.cache
+def public_cases(exercise):
+    """The shipped public cases of ``exercise`` (ValueError naming the known ones if it has none)."""
+    path = resources.files("grading") / "public" / f"{exercise}.json"
+    if not path.is_file():
+        known = sorted(p.name.removesuffix(".json") for p in (resources.files("grading") / "public").iterdir()
+                       if p.name.endswith(".json"))
+        raise ValueError(f"unknown exercise {exercise!r}; expected one of: {', '.join(known)}")
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def expected_of(question, case):
+    if question.kind == "choices" or case["expected"] is None:
+        return case["expected"]
+    return np.asarray(case["expected"], dtype=float)
+
+
+def run_case(question, obj, case):
+    """The answer for one public case, as the grader's child would give it ({"value": ...} or {"error": ...})."""
+    try:
+        if question.kind == "function":
+            return {"value": obj(*[as_argument(a) for a in case["args"]])}
+        if question.kind == "expression":
+            return {"value": evaluate_at(obj, question.symbols, case["args"][0])}
+        return {"value": obj}
+    except NotImplementedError:
+        raise
+    except Exception as exc:
+        return {"error": f"{type(exc).__name__}: {exc}"}
+
+
+def evaluate_at(value, symbols, point):
+    """The student's SymPy expression at a point (their own kernel: SymPy is theirs to use)."""
+    by_name = {s.name: s for s in getattr(value, "free_symbols", ())}
+    unknown = sorted(set(by_name) - set(symbols))
+    if unknown:
+        raise ValueError(f"the answer uses {', '.join(unknown)}, which the question does not define "
+                         f"(it defines {', '.join(symbols)})")
+    return np.array(value.subs({by_name[n]: v for n, v in zip(symbols, point, strict=True) if n in by_name}).evalf(),
+                    dtype=complex)
+
+
+def verdict_of(question, case, result):
+    if case["raises"]:
+        return raised_verdict(result, case["raises"])
+    if "error" in result:
+        return Verdict(False, "raised", f"raised {result['error']}")
+    value = result["value"]
+    if question.kind == "expression" and np.iscomplexobj(value):
+        if np.any(np.asarray(value).imag != 0):
+            return Verdict(False, "not real", "the expression is not real at this point")
+        value = np.asarray(value).real
+    verdict = question.compare(value, expected_of(question, case), atol=case["atol"])
+    if verdict.ok or verdict.kind != "wrong value":
+        return verdict
+    mistakes = [(name, np.asarray(answer, dtype=float)) for name, answer in case["mistakes"]]
+    mistake = diagnose(question, value, expected_of(question, case), mistakes, case["atol"])
+    return Verdict(False, verdict.kind, verdict.detail + (f" (this looks like {mistake})" if mistake else ""))
+
+
+def check_letters(question, letters, obj):
+    """A conceptual question has no public cases: check the answer's form (one letter a statement)."""
+    if not isinstance(obj, str) or len(obj.replace(" ", "").replace(",", "")) != letters:
+        print(f"{question.id} {question.name}: expected a string of {letters} letters, one per statement, such as "
+              f'"{"abcd"[:letters]}"; got {obj!r}.')
+        return
+    print(f"{question.id} {question.name}: {letters} answers given; graded on submission (the answers are not checked here).")
 
 
 def check(question, function=None, exercise=None):
@@ -21,30 +97,27 @@ def check(question, function=None, exercise=None):
     exercise = exercise or caller.get("EXERCISE")
     if exercise is None:
         raise ValueError('check() needs to know the exercise: set EXERCISE = "exNN-name" or pass exercise=')
-    spec = load_spec(exercise)
-    q = spec.question(question)
+    shipped = public_cases(exercise)
+    q = load_spec(exercise).question(question)
     obj = function if function is not None else caller.get(q.name)
     if obj is None:
         raise NotImplementedError(f"{q.id}: {q.name} is not defined yet; the question asks for `{q.name}`")
-    cases = q.all_cases()
-    expected = expected_answers(exercise)[q.id]
-    public = [(c, e) for c, e in zip(cases, expected, strict=False) if c.public]
-    if not public:
+    entry = shipped["questions"][q.id]
+    if q.kind == "choices":
+        return check_letters(q, entry["letters"], obj)
+    if not entry["cases"]:
         shape = getattr(obj, "shape", None)
         print(f"{q.id} {q.name}: defined{f', with shape {shape}' if shape is not None else ''}; "
               "graded on submission (it has no public cases).")
         return
     lines, passed = [], 0
-    for case, want in public:
+    for case in entry["cases"]:
         try:
-            value = obj(*[as_argument(a) for a in case.args]) if q.kind == "function" else obj
+            verdict = verdict_of(q, case, run_case(q, obj, case))
         except NotImplementedError:
             raise NotImplementedError(f"{q.id}: {q.name} is not implemented yet (replace the raise line with your code)") from None
-        except Exception as exc:
-            lines.append(f"  FAILED: {case.name}: raised {type(exc).__name__}: {exc}")
-            continue
-        verdict = q.compare(value, want, atol=case.atol)
         passed += verdict.ok
-        lines.append(f"  passed: {case.name}" if verdict.ok else f"  FAILED: {case.name}: {verdict.detail}")
-    print(f"{q.id} {q.name}: {passed} of {len(public)} public cases passed.")
+        lines.append(f"  passed: {case['name']}" if verdict.ok else
+                     f"  FAILED: {case['name']}: {q.call_text(case['args'])}\n      {verdict.detail}")
+    print(f"{q.id} {q.name}: {passed} of {len(entry['cases'])} public cases passed.")
     print("\n".join(lines))

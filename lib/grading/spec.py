@@ -22,6 +22,7 @@ A question asks for one of four kinds of answer:
 """
 
 import importlib
+import json
 import pkgutil
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -104,6 +105,14 @@ class Question:
 
     def public_cases(self):
         return [c for c in self.all_cases() if c.public]
+
+    def call_text(self, args):
+        """How a case is called, as the student would type it (the input a failed public case shows)."""
+        if self.kind == "expression":
+            return f"{self.name} at " + ", ".join(f"{n} = {v:.6g}" for n, v in zip(self.symbols, args[0], strict=True))
+        if self.kind != "function":
+            return self.name
+        return f"{self.name}({', '.join(json.dumps(a) for a in args)})"
 
     def all_mistakes(self):
         return tuple(getattr(self.compare, "mistakes", ())) + tuple(self.mistakes)

@@ -1,0 +1,66 @@
+"""The book's equation numbers, for the exercises' references: a master writes {eq}`eq-rodrigues`,
+the generated exercise reads "[equation (4.10)](.../chapters/04-exponential-coordinates.html#equation-eq-rodrigues)".
+
+A chapter's number is its place among the numbered chapters of ``_toc.yml``; an equation's is its
+place among the chapter's labelled display equations (``$$ ... $$ (eq-name)``), as Sphinx numbers
+them (``numfig`` with ``math_numfig``). ``tests/test_grading_exercises.py`` holds these numbers to
+the built HTML book's. Links go to the book at ``html.baseurl`` of ``_config.yml`` when it is set
+(the published book), else to the HTML built in the repository (``_build/html``, as a notebook in
+``exercises/`` sees it).
+
+>>> "[equation (4." in link_equations("see {eq}`eq-rodrigues`", numbering())
+True
+"""
+
+import functools
+import re
+
+from .paths import REPO
+
+#: How a master refers to an equation (MyST's own role).
+REFERENCE = re.compile(r"\{eq\}`([^`]+)`")
+
+#: A labelled display equation of a chapter: ``$$ ... $$ (eq-name)``.
+DISPLAY_LABEL = re.compile(r"^[ \t]*\$\$[ \t]*\(([^)\s]+)\)\s*$", re.MULTILINE)
+
+
+def numbered_chapters(toc=None):
+    """The documents of the numbered parts of ``_toc.yml``, in order (chapter 1 first)."""
+    import yaml
+
+    toc = toc or yaml.safe_load((REPO / "_toc.yml").read_text(encoding="utf-8"))
+    return [entry["file"] for part in toc.get("parts", []) if part.get("numbered") for entry in part.get("chapters", [])]
+
+
+@functools.cache
+def numbering():
+    """{label: (number "4.10", document "chapters/04-exponential-coordinates")} for every chapter's display equation."""
+    numbers = {}
+    for chapter, document in enumerate(numbered_chapters(), start=1):
+        text = (REPO / f"{document}.md").read_text(encoding="utf-8")
+        for k, label in enumerate(DISPLAY_LABEL.findall(text), start=1):
+            numbers[label] = (f"{chapter}.{k}", document)
+    return numbers
+
+
+def book_url():
+    """Where the links point: the published book (html.baseurl), else the HTML built in the repository."""
+    import yaml
+
+    config = yaml.safe_load((REPO / "_config.yml").read_text(encoding="utf-8"))
+    base = ((config.get("html") or {}).get("baseurl") or "").rstrip("/")
+    return base or "../_build/html"
+
+
+def link_equations(markdown, numbers, base=None):
+    """``markdown`` with each {eq}`label` replaced by its numbered link; KeyError naming an unknown label."""
+    base = base or book_url()
+
+    def link(match):
+        label = match.group(1)
+        if label not in numbers:
+            raise KeyError(f"{{eq}}`{label}`: no chapter has a display equation labelled {label}")
+        number, document = numbers[label]
+        return f"[equation ({number})]({base}/{document}.html#equation-{label.lower()})"
+
+    return REFERENCE.sub(link, markdown)
