@@ -139,7 +139,7 @@ def test_self_check_prints_the_failing_public_case_and_raises_while_unanswered(c
     check("q1", skew, exercise="ex02-angular-velocity")
     printed = capsys.readouterr().out
     assert printed.startswith("q1 skew: 0 of 2 public cases passed.")
-    assert "FAILED: w = (1, 2, 3): got [[0., 0., 0.]," in printed and "expected [[ 0., -3.,  2.]," in printed
+    assert "FAILED: w = (1, 2, 3): skew([1, 2, 3])\n      got [[0, 0, 0], [0, 0, 0], [0, 0, 0]], expected [[0, -3, 2]," in printed
 
     def unanswered(w):
         raise NotImplementedError

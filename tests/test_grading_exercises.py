@@ -1,18 +1,24 @@
 """Tests of the tests: the masters score full marks, trivial stubs fail every case, exercises are in sync."""
 
+import json
 import re
 
 import nbformat
 import numpy as np
 import pytest
 
-from grading.generate import BEGIN, END, generate
+from grading.compare import raised_verdict
+from grading.generate import BEGIN, END, PUBLIC, generate
 from grading.grader import grade_notebook
 from grading.paths import exercises_dir, master_path, solutions_dir
 from grading.reference import as_argument, expected_answers
-from grading.spec import exercise_ids, load_spec
+from grading.spec import case_points, exercise_ids, load_spec
 
 EXERCISES = exercise_ids()
+
+#: Cases whose right answer is a trivial one, kept because they are there for another mistake:
+#: the one-term series is I (it catches the loop that runs once too often).
+TRIVIAL_ANSWERS = {("ex03-matrix-exponential", "q1", "a 2x2, one term: I"): "identity"}
 
 
 def all_cases():
@@ -20,25 +26,56 @@ def all_cases():
         spec = load_spec(exercise)
         expected = expected_answers(exercise)
         for q in spec.questions:
+            if q.kind == "choices":
+                continue
             for case, want in zip(q.all_cases(), expected[q.id], strict=False):
-                yield pytest.param(q, case, want, id=f"{exercise}-{q.id}-{case.name}")
+                yield pytest.param(exercise, q, case, want, id=f"{exercise}-{q.id}-{case.name}")
 
 
 def stubs(question, case, expected):
     """What a trivial answer returns: zeros, the identity, any one of the inputs unchanged."""
-    n = expected.shape[-1] if expected.ndim == 2 else 3
+    n = expected.shape[-1] if expected.ndim >= 2 else 3
     yield "zeros", np.zeros_like(expected)
-    yield "identity", np.eye(n)
+    square = expected.ndim >= 2 and expected.shape[-2] == n
+    yield "identity", np.broadcast_to(np.eye(n), expected.shape) if square else np.eye(n)
     for k, arg in enumerate(case.args if question.kind == "function" else ()):
         if isinstance(arg, list):
             yield f"input {k + 1}", as_argument(arg)
 
 
-@pytest.mark.parametrize("question, case, expected", list(all_cases()))
-def test_every_case_fails_on_trivial_stubs(question, case, expected):
+@pytest.mark.parametrize("exercise, question, case, expected", list(all_cases()))
+def test_every_case_fails_on_trivial_stubs(exercise, question, case, expected):
+    if case.raises:  # the right outcome is the error: any value fails, another exception too
+        assert raised_verdict({"error": f"{case.raises}: why"}, case.raises).ok
+        assert not raised_verdict({"value": 0}, case.raises).ok and not raised_verdict({"error": "TypeError: x"}, case.raises).ok
+        return
     assert question.compare(expected, expected, atol=case.atol).ok
     for stub, value in stubs(question, case, expected):
-        assert not question.compare(value, expected, atol=case.atol).ok, f"the {stub} stub passes this case"
+        passes = question.compare(value, expected, atol=case.atol).ok
+        assert passes == (TRIVIAL_ANSWERS.get((exercise, question.id, case.name)) == stub), f"the {stub} stub passes this case"
+
+
+@pytest.mark.parametrize("exercise", EXERCISES)
+def test_no_repeated_letter_answers_a_conceptual_question(exercise):
+    for q in load_spec(exercise).questions:
+        if q.kind == "choices":
+            answers = [e[1] for e in expected_answers(exercise)[q.id]]
+            assert len(set(answers)) > 1 and len(answers) >= 3, f"{q.id}: one letter repeated answers it all"
+
+
+@pytest.mark.parametrize("exercise", EXERCISES)
+def test_points_are_exact_hundredths_that_add_up(exercise):
+    spec = load_spec(exercise)
+    for q in spec.questions:
+        points = case_points(q)
+        assert all(isinstance(p, int) and p > 0 for p in points) and sum(points) == round(q.points * 100)
+    assert spec.max_score == sum(q.points for q in spec.questions) == 20
+    graded = grade_notebook(master_path(exercise))
+    for q in spec.questions:
+        tests = [t for t in graded["tests"] if t["name"].startswith(f"{q.id} ")]
+        assert sum(round(t["max_score"] * 100) for t in tests) == round(q.points * 100)
+        assert all(t["max_score"] == round(t["max_score"], 2) for t in tests)
+    assert graded["score"] == 20.0 and json.dumps(graded["score"]) == "20.0"
 
 
 @pytest.mark.parametrize("exercise", EXERCISES)
@@ -71,7 +108,7 @@ def case_lines(test):
 @pytest.mark.parametrize("exercise", EXERCISES)
 def test_trivial_submissions_fail_every_case_and_hidden_outputs_never_show_expected_values(exercise, stub, tmp_path):
     graded = grade_notebook(stub_notebook(tmp_path / "stub.ipynb", exercise, STUB_BODIES[stub]), exercise)
-    assert graded["score"] == 0
+    assert graded["score"] == 0  # the one-term series is I, but of size 2: the stub's np.eye(3) fails it too
     cases = sum(len(q.all_cases()) for q in load_spec(exercise).questions)
     lines = [line for test in graded["tests"] for line in case_lines(test)]
     assert len(lines) == cases and all(line.startswith("  FAILED: ") for line in lines)
@@ -81,11 +118,22 @@ def test_trivial_submissions_fail_every_case_and_hidden_outputs_never_show_expec
             assert "expected" not in test["output"] and not re.search(r"\d\.\d{4}", test["output"])
 
 
-def test_regenerated_exercises_equal_the_committed_ones(tmp_path):
-    written = generate(solutions_dir(), tmp_path)
-    assert sorted(p.name for p in written) == sorted(p.name for p in exercises_dir().glob("*.ipynb"))
-    for path in written:
-        assert path.read_text() == (exercises_dir() / path.name).read_text(), f"{path.name} differs: run make exercises"
+def test_regenerated_exercises_and_public_cases_equal_the_committed_ones(tmp_path):
+    written = generate(solutions_dir(), tmp_path, tmp_path)
+    committed = [*exercises_dir().glob("*.ipynb"), *PUBLIC.glob("*.json")]
+    assert sorted(p.name for p in written) == sorted(p.name for p in committed)
+    for path in committed:
+        assert (tmp_path / path.name).read_text() == path.read_text(), f"{path.name} differs: run make exercises"
+
+
+@pytest.mark.parametrize("exercise", EXERCISES)
+def test_public_cases_ship_only_public_cases(exercise):
+    shipped = json.loads((PUBLIC / f"{exercise}.json").read_text())
+    spec = load_spec(exercise)
+    for q in spec.questions:
+        assert [c["name"] for c in shipped["questions"][q.id]["cases"]] == [c.name for c in q.public_cases()]
+    text = (PUBLIC / f"{exercise}.json").read_text()
+    assert "BEGIN SOLUTION" not in text and "def " not in text
 
 
 def solution_lines(master):
@@ -115,8 +163,11 @@ def test_no_solution_code_leaks_into_the_exercise(exercise):
 def test_masters_name_their_exercise_and_every_question_has_public_and_hidden_cases(exercise):
     assert nbformat.read(master_path(exercise), as_version=4).metadata["grading"] == {"exercise": exercise}
     spec = load_spec(exercise)
-    assert 3 <= len(spec.questions) <= 6
+    assert len(spec.questions) >= 5
+    kinds = {q.kind for q in spec.questions}
+    assert {"function", "expression", "choices"} <= kinds, "a function, a derivation and a conceptual question"
     for q in spec.questions:
         cases = q.all_cases()
         assert any(not c.public for c in cases)
-        assert q.kind == "value" or (any(c.public for c in cases) and any(c.visibility == "hidden" for c in cases))
+        if q.kind in ("function", "expression"):
+            assert any(c.public for c in cases) and any(c.visibility == "hidden" for c in cases)

@@ -69,12 +69,13 @@ def as_numbers(actual, expected):
 
 
 def show(x):
-    """Numbers as a student reads them: six significant digits, tiny ones too (1e-09, not 0.).
+    """Numbers as a student reads them, on one line: seven significant digits, tiny ones too (1e-09, not 0.).
 
-    >>> show([1e-9, 2.0])
-    '[1e-09, 2]'
+    >>> show([[1e-9, 2.0], [-0.0, 3]])
+    '[[1e-09, 2], [0, 3]]'
     """
-    return np.array2string(np.asarray(x, dtype=float), separator=", ", formatter={"float_kind": lambda v: f"{v:.7g}"})
+    return np.array2string(np.asarray(x, dtype=float), separator=", ", max_line_width=10**6,
+                           formatter={"float_kind": lambda v: f"{v + 0.0:.7g}"})
 
 
 class Comparator:

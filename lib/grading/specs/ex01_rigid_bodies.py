@@ -104,7 +104,7 @@ QUESTIONS = [
              title="the frame {b''} of Chapter 1's figure", cases=[Case("the value R_sb_double_prime")]),
     Question("q5", "frame_from_points", 5, compare=SameRotation(atol=1e-9), title="a frame from three markers",
              mistakes=(Mistake("y taken along r - p, not made perpendicular to x", y_along_r),), cases=[
-        Case("markers on the axes of {s}", ([0, 0, 0], [2, 0, 0], [0, 3, 0]), "visible"),
+        Case("markers of a quarter turn about z", ([1, 0, 0], [1, 2, 0], [0, 1, 0]), "visible"),
         Case("a general frame, r not perpendicular", marker_points(GENERAL, [1, 2, 3], [2, 0, 0], [1.5, 0.7, 0]), "visible"),
         Case("q and p coincide", ([1, 1, 1], [1, 1, 1], [0, 2, 0]), "visible", raises="ValueError"),
         Case("r on the negative-y side of the x axis", marker_points(GENERAL, [0, 0, 0], [1, 0, 0], [-2, 0.4, 0])),

@@ -72,7 +72,7 @@ QUESTIONS = [
                        Mistake("one term too few", one_term_less)), cases=[
         Case("a nilpotent 2x2, 5 terms", (NILPOTENT, 5), "visible"),
         Case("[z] pi/2, 20 terms", ((np.pi / 2 * skew([0, 0, 1])).tolist(), 20), "visible"),
-        Case("a 3x3, one term: I", ([[1.0, 2, 0], [0, 3, 1], [4, 0, 5]], 1), "visible"),
+        Case("a 2x2, one term: I", ([[1.0, 2], [3, 4]], 1), "visible"),
         Case("zero terms", ([[1.0, 2], [3, 4]], 0), "visible", raises="ValueError"),
         Case("a 1x1 matrix", ([[2.0]], 12)),
         Case("a diagonal matrix, 2 terms", ([[1.0, 0, 0], [0, -2.0, 0], [0, 0, 0.5]], 2)),

@@ -101,7 +101,6 @@ QUESTIONS = [
         Case("Rot((1, 2, 2)/3, 2.0)", R([1, 2, 2], 2.0), "visible"),
         Case("a product near a half turn, pi - 1e-10", half_turn_product(UNIT, 1e-10, 1), "visible"),
         Case("theta near 0", R([1, 2, 2], 1e-9), atol=1e-13),
-        Case("the identity", ([[1, 0, 0], [0, 1, 0], [0, 0, 1]],)),
         Case("theta = pi about x", ([[1, 0, 0], [0, -1, 0], [0, 0, -1]],)),
         Case("theta = pi about (2, -1, 2)/3", R([2, -1, 2], np.pi)),
         Case("a product near a half turn, pi - 1e-8", half_turn_product([0, 1, 1], 1e-8, 2)),

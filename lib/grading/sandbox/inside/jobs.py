@@ -178,7 +178,8 @@ def expression_values(value, symbols, points):
     import sympy
 
     if not isinstance(value, (sympy.Basic, sympy.MatrixBase)):
-        raise TypeError(f"the answer is a {type(value).__name__}, expected a SymPy expression or Matrix in {', '.join(symbols)}")
+        raise TypeError(f"the answer is a {type(value).__name__}; the question asks for a SymPy expression or Matrix in "
+                        f"{', '.join(symbols)}")
     by_name = {}
     for s in value.free_symbols:
         by_name.setdefault(getattr(s, "name", str(s)), s)
@@ -199,7 +200,7 @@ def expression_values(value, symbols, points):
 def letters(value):
     """A conceptual question's answer: a short string, as it is."""
     if not isinstance(value, str):
-        raise TypeError(f"the answer is a {type(value).__name__}, expected a string of letters such as \"ab\"")
+        raise TypeError(f"the answer is a {type(value).__name__}; the question asks for a string of letters such as \"ab\"")
     return protocol.clip(value, 100)
 
 
