@@ -11,6 +11,7 @@ submission order. A broken submission costs only its row.
 import csv
 import hashlib
 import io
+import json
 import os
 import threading
 from concurrent.futures import ThreadPoolExecutor
@@ -19,6 +20,7 @@ from pathlib import Path
 from .grader import error_results, grade_notebook, write_results
 from .notebook import MAX_NOTEBOOK_BYTES, printable, read_regular_file
 from .paths import master_path
+from .report import question_scores
 from .sandbox.outside import ServerPool
 from .spec import load_spec
 
@@ -55,15 +57,6 @@ def content_hash(path):
         return hashlib.sha256(read_regular_file(path, MAX_NOTEBOOK_BYTES + 1)).hexdigest()
     except OSError:
         return ""
-
-
-def question_scores(spec, results):
-    scores = {q.id: 0.0 for q in spec.questions}
-    for test in results["tests"]:
-        qid = test["name"].split(" ", 1)[0]
-        if qid in scores:
-            scores[qid] += test["score"]
-    return {qid: round(score, 4) for qid, score in scores.items()}
 
 
 def error_text(results):
@@ -128,8 +121,12 @@ class Journal:
             self.rows[row[0]] = row
 
 
-def grade_folder(folder, exercise, csv_path, jobs=2, limits=None, resume=False, allow_unconfined=False):
-    """Grade every *.ipynb in ``folder`` into ``csv_path`` (see the module's docstring); the rows, in name order."""
+def grade_folder(folder, exercise, csv_path, jobs=2, limits=None, resume=False, allow_unconfined=False, progress=None):
+    """Grade every *.ipynb in ``folder`` into ``csv_path`` (see the module's docstring); the rows, in name order.
+
+    ``progress(done, total, name, score)`` is called after each submission is written (from the
+    grading threads, one at a time).
+    """
     spec = load_spec(exercise)
     version = grader_version(exercise)
     header = ["submission", "score", "max_score"] + [q.id for q in spec.questions] + TAIL
@@ -153,10 +150,26 @@ def grade_folder(folder, exercise, csv_path, jobs=2, limits=None, resume=False, 
         scores = question_scores(spec, results)
         journal.append([names[path], results["score"], spec.max_score] + [scores[q.id] for q in spec.questions]
                        + [cell_text(error), hashes[path], version])
+        if progress:
+            with lock:
+                done[0] += 1
+                progress(done[0], len(todo), names[path], results["score"])
 
     todo = [p for p in paths if names[p] not in journal.rows]
+    done, lock = [0], threading.Lock()
     with ServerPool(spares=max(1, jobs), ahead=len(todo), allow_unconfined=allow_unconfined) as pool, \
             ThreadPoolExecutor(max_workers=max(1, jobs)) as workers:
         list(workers.map(grade_one, todo))
     journal.rewrite([names[p] for p in paths])
     return [journal.rows[names[p]] for p in paths]
+
+
+def graded_results(folder, csv_path):
+    """[(submission name, its results.json)] of every notebook in ``folder`` whose results are beside ``csv_path``."""
+    out, graded = results_folder(csv_path), []
+    for path in sorted(Path(folder).glob("*.ipynb")):
+        try:
+            graded.append((cell_text(path.name), json.loads((out / results_name(path)).read_text(encoding="utf-8"))))
+        except (OSError, ValueError):
+            continue
+    return graded

@@ -38,12 +38,38 @@ def cmd_grade(args):
     return 0
 
 
+class Progress:
+    """A batch's progress on stderr: a bar redrawn in place on a terminal, one plain line per submission otherwise."""
+
+    WIDTH = 30
+
+    def __init__(self, stream=None):
+        self.stream = stream or sys.stderr
+        self.terminal = self.stream.isatty()
+
+    def __call__(self, done, total, name, score):
+        if self.terminal:
+            filled = self.WIDTH * done // max(1, total)
+            self.stream.write(f"\r[{'#' * filled}{'.' * (self.WIDTH - filled)}] {done}/{total} graded"
+                              + ("\n" if done == total else ""))
+        else:
+            self.stream.write(f"graded {done} of {total}: {name} ({score:g})\n")
+        self.stream.flush()
+
+
 def cmd_batch(args):
-    from .batch import grade_folder
+    from .batch import grade_folder, graded_results
     from .sandbox.outside.isolation import Unavailable, detect
+    from .spec import load_spec
 
     rows = grade_folder(args.folder, args.exercise, args.csv, args.jobs, Limits(args.cpu_seconds), args.resume,
-                        args.unsafe_no_sandbox)
+                        args.unsafe_no_sandbox, progress=Progress())
+    if args.report:
+        from .report import build_report
+
+        Path(args.report).write_text(build_report(load_spec(args.exercise), graded_results(args.folder, args.csv)),
+                                     encoding="utf-8")
+        print(f"wrote the report {args.report}")
     try:
         isolation = detect(args.unsafe_no_sandbox).name
     except Unavailable:
@@ -89,6 +115,7 @@ def parser():
     b.add_argument("--exercise", required=True)
     b.add_argument("--csv", default="grades.csv")
     b.add_argument("--jobs", type=int, default=2)
+    b.add_argument("--report", help="also write an HTML report (score histograms, most frequent failures) to this file")
     b.add_argument("--resume", action="store_true",
                    help="keep the rows of an interrupted batch whose submission and grader are unchanged")
     for s in (g, b):

@@ -41,7 +41,7 @@ def all_targets():
 
 
 def case_line(question, case, verdict_or_error):
-    ok, text = verdict_or_error
+    ok, text, _ = verdict_or_error
     mark = "passed" if ok else "FAILED"
     if case.public:
         return f"  {mark}: {case.name}: {question.call_text(case.args)}" + ("" if ok else f"\n      {text}")
@@ -49,18 +49,21 @@ def case_line(question, case, verdict_or_error):
 
 
 def judge_one(question, case, want, mistakes, result):
-    """(ok, message) for one case; the message of a hidden case is the kind of failure and the mistake, if named."""
+    """(ok, message, kind) for one case: the message of a hidden case is the kind of failure and the mistake, if
+    named; ``kind`` (for the instructors' report) is that too, for every case."""
     if case.raises:
         verdict = raised_verdict(result, case.raises)
     elif "error" in result or "invalid" in result:
-        return False, clip(f"raised {result['error']}" if "error" in result else f"not an answer: {result['invalid']}")
+        if "error" in result:
+            return False, clip(f"raised {result['error']}"), f"raised {result['error'].split(':', 1)[0][:40]}"
+        return False, clip(f"not an answer: {result['invalid']}"), "not an answer"
     else:
         verdict = question.compare(result.get("value"), want, atol=case.atol)
     if verdict.ok:
-        return True, ""
+        return True, "", ""
     mistake = diagnose(question, result.get("value"), want, mistakes, case.atol) if verdict.kind == "wrong value" else ""
     hint = f" (this looks like {mistake})" if mistake else ""
-    return False, (verdict.detail if case.public else verdict.kind) + hint
+    return False, (verdict.detail if case.public else verdict.kind) + hint, verdict.kind + (f": {mistake}" if mistake else "")
 
 
 def judge(question, cases, expected, mistakes, run):
@@ -71,13 +74,13 @@ def judge(question, cases, expected, mistakes, run):
 
 def group_test(question, points, visibility, label, cases, verdicts, header):
     """The Gradescope test of one visibility group of a question (``points``: its cases' hundredths)."""
-    passed = sum(ok for ok, _ in verdicts)
+    passed = sum(ok for ok, _, _ in verdicts)
     lines = [header] if header else []
     lines.append(f"{passed} of {len(cases)} {label} passed.")
     lines += [case_line(question, case, verdict) for case, verdict in zip(cases, verdicts, strict=False)]
     return {
         "name": f"{question.id} {question.name}: {label}",
-        "score": sum(p for p, (ok, _) in zip(points, verdicts, strict=True) if ok) / 100,
+        "score": sum(p for p, (ok, _, _) in zip(points, verdicts, strict=True) if ok) / 100,
         "max_score": sum(points) / 100,
         "status": "passed" if passed == len(cases) else "failed",
         "output": "\n".join(lines),
@@ -125,21 +128,24 @@ def grade_group(spec, question, cases, expected, mistakes, inspection, session, 
     """(verdicts, header) for one visibility group of a question, run in its own child."""
     notes = inspection.notes + inspection.problems
     if question.name not in inspection.defined:
-        return [(False, "not found")] * len(cases), not_found_message(question, inspection)
+        return [(False, "not found", "not found")] * len(cases), not_found_message(question, inspection)
     references = references_for(spec, question)
     run = run_question(session, inspection.cells, question.name, question.kind, [list(c.args) for c in cases], limits,
                        question.symbols, references)
     notes = notes + run.problems + ([note] if (note := replaced_note(run, references)) else [])
     if run.failure:
-        return [(False, run.failure)] * len(cases), "\n".join([*notes, run.failure])
+        return [(False, run.failure, "did not run: " + run.failure.split(":")[0][:60])] * len(cases), "\n".join([*notes, run.failure])
     if run.missing:
         notes.append(f"{question.name} was not defined when the code ran (see the errors above).")
-        return [(False, "not defined")] * len(cases), "\n".join(notes)
+        return [(False, "not defined", "not defined when the code ran")] * len(cases), "\n".join(notes)
     return judge(question, cases, expected, mistakes, run), "\n".join(notes)
 
 
-def grade_questions(spec, inspection, session, limits):
-    """Every question's tests, in spec order; children run group by group (visible ones first)."""
+def grade_questions(spec, inspection, session, limits, failures):
+    """Every question's tests, in spec order; children run group by group (visible ones first).
+
+    ``failures`` gets [question id, case name, kind of failure] for each failed case (the report's data).
+    """
     expected, mistakes = expected_answers(spec.exercise), expected_mistakes(spec.exercise)
     tests = {}
     for visibility, label in GROUPS:
@@ -151,6 +157,7 @@ def grade_questions(spec, inspection, session, limits):
                                                [mistakes[q.id][i] for i in idx], inspection, session, limits)
                 tests[q.id, visibility] = group_test(q, [points[i] for i in idx], visibility, label, [cases[i] for i in idx],
                                                      verdicts, header)
+                failures += [[q.id, cases[i].name, kind] for i, (ok, _, kind) in zip(idx, verdicts, strict=True) if not ok]
     return [tests[q.id, v] for q in spec.questions for v, _ in GROUPS if (q.id, v) in tests]
 
 
@@ -163,7 +170,7 @@ def failed_everywhere(spec, message):
             idx = [i for i, c in enumerate(cases) if c.visibility == visibility]
             if idx:
                 tests.append(group_test(q, [points[i] for i in idx], visibility, label, [cases[i] for i in idx],
-                                        [(False, "not graded")] * len(idx), message))
+                                        [(False, "not graded", "not graded")] * len(idx), message))
     return tests
 
 
@@ -211,18 +218,23 @@ def grade_notebook(path, exercise=None, limits=None, pool=None):
         if not any(c.strip() for c in inspection.cells):
             msg = "the notebook has no code that the grader reads: expected the exercise's functions in its code cells"
             return finish(start, failed_everywhere(spec, msg), spec.max_score, "\n".join([*notes, msg]), graded_as)
-        tests = grade_questions(spec, inspection, session, limits)
-    return finish(start, tests, spec.max_score, "\n".join(notes), graded_as)
+        failures = []
+        tests = grade_questions(spec, inspection, session, limits, failures)
+    return finish(start, tests, spec.max_score, "\n".join(notes), graded_as, failures)
 
 
-def finish(start, tests, max_score, output, graded_as=""):
-    """The results.json dict; every text printable and cut to OUTPUT_CHARS."""
+def finish(start, tests, max_score, output, graded_as="", failures=None):
+    """The results.json dict; every text printable and cut to OUTPUT_CHARS. ``failures`` go into
+    ``extra_data`` (Gradescope keeps it without showing it), for the instructors' report."""
     score = sum(round(t["score"] * 100) for t in tests) / 100
     summary = f"Score {score:g} of {max_score:g}{graded_as}." + (f"\n{output}" if output else "")
     tests = [{key: printable(clip(value, OUTPUT_CHARS)) if isinstance(value, str) else value for key, value in t.items()}
              for t in tests]
-    return {"score": score, "execution_time": round(time.monotonic() - start, 3),
-            "output": printable(clip(summary, OUTPUT_CHARS)), "tests": tests}
+    results = {"score": score, "execution_time": round(time.monotonic() - start, 3),
+               "output": printable(clip(summary, OUTPUT_CHARS)), "tests": tests}
+    if failures is not None:
+        results["extra_data"] = {"failures": [[printable(clip(text, 200)) for text in f] for f in failures]}
+    return results
 
 
 def error_results(message):
