@@ -162,9 +162,15 @@ def raised_verdict(result, expected_error):
 
 
 def diagnose(question, actual, expected, alternatives, atol=None):
-    """The name of the first common mistake that ``actual`` matches (``alternatives``: their answers), or ''."""
+    """The name of the first common mistake that ``actual`` matches (``alternatives``: their answers), or ''.
+
+    A mistake must be wrong by the question's own comparison; the answer matches it entrywise (a mistake's
+    answer need not be a rotation, so R R_m^T = I would not do).
+    """
     for name, alternative in alternatives:
-        if (alternative is not None and not question.compare(alternative, expected, atol=atol).ok
-                and question.compare(actual, alternative, atol=atol).ok):
+        if alternative is None or question.compare(alternative, expected, atol=atol).ok:
+            continue
+        arr = as_numbers(actual, alternative)
+        if not isinstance(arr, Verdict) and np.allclose(arr, alternative, rtol=1e-6, atol=max(atol or 0.0, 1e-8)):
             return name
     return ""
