@@ -16,8 +16,8 @@ import os
 import time
 import unicodedata
 
-from .notebook import nbformat_schemas, printable, read_submission
 from .compare import diagnose, raised_verdict
+from .notebook import nbformat_schemas, printable, read_submission
 from .reference import expected_answers, expected_mistakes, reference_sources
 from .sandbox.outside import Inspection, Limits, ServerPool, Session, inspect_notebook, run_question
 from .sandbox.protocol import NAME_CHARS, clip

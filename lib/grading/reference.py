@@ -39,7 +39,6 @@ def master_namespace(exercise):
 
 def evaluate_expression(value, symbols, point):
     """A SymPy expression or matrix (trusted: the master's) at ``point``, a value per symbol name, as floats."""
-    import sympy
 
     by_name = {s.name: s for s in value.free_symbols}
     return np.array(value.subs({by_name[n]: v for n, v in zip(symbols, point, strict=True) if n in by_name}).evalf(),

@@ -9,7 +9,6 @@ and axe-core finds no serious violation.
 import shutil
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 from selenium.webdriver.common.by import By
