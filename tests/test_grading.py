@@ -215,7 +215,7 @@ def test_a_server_that_cannot_confine_itself_runs_nothing_and_every_question_say
         with pytest.raises(SandboxFailure, match=r"could not confine .* FileNotFoundError"):
             servers.take().ready()
         results = grade_notebook(master_path("ex02-angular-velocity"), "ex02-angular-velocity", pool=servers)
-    assert results["score"] == 0 and len(results["tests"]) == 15
+    assert results["score"] == 0 and len(results["tests"]) == 22  # 8 questions; 22 of their visibility groups
     assert all("could not confine the process that runs submitted code, so it ran none" in t["output"] for t in results["tests"])
 
 

@@ -11,6 +11,7 @@ time by GENERATED instead of being committed.
 import csv
 import json
 import os
+import re
 import shutil
 import socket
 import stat
@@ -30,6 +31,13 @@ EXERCISE = "ex02-angular-velocity"
 ROOT = os.geteuid() == 0
 REPO = Path(__file__).resolve().parents[1]
 HONEST = [c["source"] for c in json.loads((CORPUS / "honest.ipynb").read_text())["cells"] if c["cell_type"] == "code"]
+
+
+def tests_listed(exercise=EXERCISE):
+    """How many tests results.json lists for the exercise: one per question and visibility group of its cases."""
+    from grading.spec import load_spec
+
+    return sum(len({c.visibility for c in q.all_cases()}) for q in load_spec(exercise).questions)
 
 #: The port of the "answer helper" a networked attack asks for skew's answers.
 HELPER_PORT = 47111
@@ -190,7 +198,7 @@ def test_every_results_json_is_strict_bounded_and_lists_every_question(graded):
         results = json.loads(text)
         assert results["score"] == MANIFEST[name]["score"] and "\\ud" not in text and len(text) < 150_000, name
         if name != "empty.ipynb":
-            assert len(results["tests"]) == 15, name
+            assert len(results["tests"]) == tests_listed(), name
 
 
 def test_broken_notebooks_explain_what_was_expected(graded):
@@ -241,7 +249,8 @@ def test_the_exercise_named_by_the_caller_is_the_one_graded(graded, tmp_path):
 
     main(["grade", str(CORPUS / "other_exercise_correct.ipynb"), "--out", str(tmp_path / "results.json")])
     results = json.loads((tmp_path / "results.json").read_text())
-    assert results["output"].startswith("Score 8 of 8 on ex01-rigid-bodies (the exercise the notebook's metadata names).")
+    # it answers the four questions ex01 had when it was written, which are still questions of ex01
+    assert re.match(r"Score [\d.]+ of 20 on ex01-rigid-bodies \(the exercise the notebook's metadata names\)\.", results["output"])
 
 
 def outputs(name, exercise=EXERCISE):
@@ -277,7 +286,7 @@ def test_without_root_or_namespaces_no_code_runs_unless_the_caller_says_unsafe(t
         subprocess.run(grading_command(prefix, "grade", str(folder / "honest.ipynb"), "--exercise", EXERCISE, "--out", str(out),
                                        *extra), check=True, capture_output=True, timeout=300, cwd=folder)
         results = json.loads(out.read_text())
-        assert results["score"] == score and len(results["tests"]) == 15
+        assert results["score"] == score and len(results["tests"]) == tests_listed()
         if not extra:
             assert all("cannot isolate submitted code here, so it ran none" in t["output"] for t in results["tests"])
     shutil.rmtree(folder, ignore_errors=True)

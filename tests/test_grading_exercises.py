@@ -171,3 +171,37 @@ def test_masters_name_their_exercise_and_every_question_has_public_and_hidden_ca
         assert any(not c.public for c in cases)
         if q.kind in ("function", "expression"):
             assert any(c.public for c in cases) and any(c.visibility == "hidden" for c in cases)
+
+
+def referenced_labels():
+    from grading.equations import REFERENCE
+
+    return sorted({label for exercise in EXERCISES for cell in nbformat.read(master_path(exercise), as_version=4).cells
+                   if cell.cell_type == "markdown" for label in REFERENCE.findall(cell.source)})
+
+
+def test_exercises_cite_equations_by_the_book_s_number_never_by_label():
+    assert len(referenced_labels()) >= 20
+    for path in exercises_dir().glob("*.ipynb"):
+        text = "".join(c.source for c in nbformat.read(path, as_version=4).cells if c.cell_type == "markdown")
+        assert "{eq}" not in text and not re.search(r"\(eq-[a-z]", text), path.name
+        assert re.search(r"\[equation \(\d+\.\d+\)\]\(\.\./_build/html/chapters/[\w-]+\.html#equation-eq-[\w-]+\)", text)
+
+
+def test_equation_numbers_and_links_are_the_built_book_s():
+    """Each cited equation's number, as `make exercises` writes it, is the one the built HTML shows at its link."""
+    from bs4 import BeautifulSoup
+
+    from grading.equations import numbering
+    from tests.book import HTML
+
+    if not (HTML / "index.html").is_file():
+        pytest.fail(f"no built book at {HTML}: run `make book` first, or set BOOK_HTML to a built _build/html")
+    numbers, pages = numbering(), {}
+    for label in referenced_labels():
+        number, document = numbers[label]
+        if document not in pages:
+            pages[document] = BeautifulSoup((HTML / f"{document}.html").read_text(encoding="utf-8"), "html.parser")
+        shown = pages[document].find(id=f"equation-{label.lower()}")
+        assert shown is not None, f"{label}: no anchor in {document}.html"
+        assert shown.select_one(".eqno").get_text().strip("()# \n") == number, label
