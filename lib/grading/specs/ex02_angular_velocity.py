@@ -101,7 +101,7 @@ QUESTIONS = [
         Case("a tiny vector", (skew([3e-9, -1e-9, 2e-9]).tolist(),)),
         Case("[(1, -2, 0.5)] plus a symmetric error", nearly_skew([1, -2, 0.5], [[1e-3, 2e-3, -1e-3], [0, 5e-4, 3e-3], [0, 0, 0]])),
         Case("a matrix far from skew", nearly_skew([0.3, 0.1, -0.7], [[1, 2, 3], [4, 5, 6], [7, 8, 9]])),
-    ], random=RandomCases(seed=202, count=4, make=random_skew)),
+    ], random=RandomCases(seed=202, count=2, make=random_skew)),  # 7 cases in all, as before the two nearly skew ones
     Question("q3", "spatial_angular_velocity", 2, compare=Allclose(atol=1e-9), title="omega_s from (R, Rdot)", cases=[
         Case("R = I", motion([0, 0, 1], 0.0, [1, 2, 3]), "visible"),
         Case("R = Rot(z, 90 deg)", motion([0, 0, 1], np.pi / 2, [1, 0, 0]), "visible"),
