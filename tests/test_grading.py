@@ -246,3 +246,33 @@ def test_the_oom_killer_takes_the_sandbox_before_the_grader(pool):
         assert Path(f"/proc/{server.proc.pid}/oom_score_adj").read_text().strip() == "1000"
     finally:
         server.close()
+
+
+def test_batch_progress_is_a_bar_on_a_terminal_and_plain_lines_otherwise():
+    import io
+
+    from grading.cli import Progress
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    bar, lines = Terminal(), io.StringIO()
+    for done in (1, 2, 3):
+        Progress(bar)(done, 3, f"s{done}.ipynb", 7.5)
+        Progress(lines)(done, 3, f"s{done}.ipynb", 7.5)
+    assert bar.getvalue().startswith("\r[##########....................] 1/3 graded\r[") and bar.getvalue().endswith("3/3 graded\n")
+    assert lines.getvalue().splitlines() == [f"graded {k} of 3: s{k}.ipynb (7.5)" for k in (1, 2, 3)]
+
+
+def test_the_report_escapes_what_submissions_wrote_and_counts_failures_by_kind():
+    from grading.report import build_report
+    from grading.spec import load_spec
+
+    spec = load_spec("ex02-angular-velocity")
+    hostile = {"score": 1.5, "tests": [{"name": "q1 skew: public cases", "score": 1.5}],
+               "extra_data": {"failures": [["q2", "<script>alert(1)</script>", "raised ValueError"]] * 2}}
+    page = build_report(spec, [("<b>x</b>.ipynb", hostile), ("ok.ipynb", {"score": 20, "tests": []})])
+    assert "<script>alert" not in page and "&lt;script&gt;alert(1)&lt;/script&gt;" in page
+    assert "<td>raised ValueError</td><td>1</td><td>50 %</td>" in page  # one submission has it (twice)
+    assert page.count("<img src=\"data:image/png;base64,") == 1 + len(spec.questions)

@@ -229,7 +229,10 @@ def test_no_hidden_input_reaches_a_visible_test(graded):
     cases = [c for q in load_spec(EXERCISE).questions for c in q.all_cases()]
     public = {t for c in cases if c.public for t in number_texts(c.args)}
     hidden = {t for c in cases if not c.public for t in number_texts(c.args)} - public
-    assert len(hidden) > 50 and not [t for t in hidden if t in visible]
+    # whole numbers of the output: a hidden 0.3 must not match the 0.35 of a public answer
+    shown = set(re.findall(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?", visible))
+    leaked = [t for t in hidden if any(n == t or (len(t) == 10 and n.startswith(t)) for n in shown)]
+    assert len(hidden) > 50 and not leaked
 
 
 def sysv_objects():

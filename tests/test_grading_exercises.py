@@ -185,6 +185,8 @@ def test_exercises_cite_equations_by_the_book_s_number_never_by_label():
     for path in exercises_dir().glob("*.ipynb"):
         text = "".join(c.source for c in nbformat.read(path, as_version=4).cells if c.cell_type == "markdown")
         assert "{eq}" not in text and not re.search(r"\(eq-[a-z]", text), path.name
+        code = "".join(c.source for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code")
+        assert not re.search(r"\beq-[a-z]", code), path.name
         assert re.search(r"\[equation \(\d+\.\d+\)\]\(\.\./_build/html/chapters/[\w-]+\.html#equation-eq-[\w-]+\)", text)
 
 

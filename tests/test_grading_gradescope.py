@@ -80,7 +80,8 @@ def test_batch_command_writes_one_row_per_submission(tmp_path):
         rows = list(csv.DictReader(f))
     assert [r["submission"] for r in rows] == ["honest.ipynb", "invalid_json.ipynb", "renamed.ipynb"]
     assert [float(r["score"]) for r in rows] == [10, 0, 8]
-    assert list(rows[0]) == ["submission", "score", "max_score", "q1", "q2", "q3", "q4", "q5", "error", "sha256", "grader"]
+    questions = [f"q{k}" for k in range(1, 9)]
+    assert list(rows[0]) == ["submission", "score", "max_score", *questions, "error", "sha256", "grader"]
     assert float(rows[2]["q1"]) == 0 and float(rows[2]["q2"]) == 2 and "not JSON" in rows[1]["error"]
 
 

@@ -74,8 +74,9 @@ def show(x):
     >>> show([[1e-9, 2.0], [-0.0, 3]])
     '[[1e-09, 2], [0, 3]]'
     """
-    return np.array2string(np.asarray(x, dtype=float), separator=", ", max_line_width=10**6,
+    text = np.array2string(np.asarray(x, dtype=float), separator=", ", max_line_width=10**6,
                            formatter={"float_kind": lambda v: f"{v + 0.0:.7g}"})
+    return " ".join(text.split())
 
 
 class Comparator:

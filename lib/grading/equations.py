@@ -52,6 +52,19 @@ def book_url():
     return base or "../_build/html"
 
 
+#: A label as code cells cite it, in a docstring: "(eq-rodrigues)".
+CODE_LABEL = re.compile(r"\beq-[A-Za-z0-9-]*[A-Za-z0-9]")
+
+
+def number_labels(code, numbers):
+    """``code`` with each label of a chapter's equation written as the book's number ("equation 4.10").
+
+    >>> number_labels("# Rodrigues (eq-rodrigues)", numbering())
+    '# Rodrigues (equation 4.10)'
+    """
+    return CODE_LABEL.sub(lambda m: f"equation {numbers[m.group(0)][0]}" if m.group(0) in numbers else m.group(0), code)
+
+
 def link_equations(markdown, numbers, base=None):
     """``markdown`` with each {eq}`label` replaced by its numbered link; KeyError naming an unknown label."""
     base = base or book_url()

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import nbformat
 
-from .equations import link_equations, numbering
+from .equations import link_equations, number_labels, numbering
 from .extract import defined_names
 
 #: Where the public cases ship, inside the package.
@@ -87,7 +87,7 @@ def exercise_from_master(master):
             cell.source = link_equations(cell.source, numbering())
         if cell.cell_type != "code":
             continue
-        source, top_level = blank_regions(cell.source)
+        source, top_level = blank_regions(number_labels(cell.source, numbering()))
         tags = [t for t in cell.metadata.get("tags", []) if t != RAISES]
         if top_level or calls_check(source):
             tags.append(RAISES)
