@@ -43,11 +43,18 @@ def drop_privileges(uid):
 
 
 def warm_up_sympy():
-    """Load SymPy and what lambdify loads on first use (a chroot hides the disk from later imports)."""
+    """Load SymPy and the submodules it loads on first use of what a derivation calls (lambdify, a
+    matrix's derivative, simplify, integrate, series, a matrix exponential): a chroot hides the disk
+    from later imports."""
     import sympy
 
     x = sympy.Symbol("x")
+    turn = sympy.Matrix([[sympy.cos(x), -sympy.sin(x)], [sympy.sin(x), sympy.cos(x)]])
     sympy.lambdify([x], sympy.Matrix([[sympy.sin(x) * sympy.sqrt(x), sympy.atan2(x, 1) + sympy.exp(x)]]), modules="numpy")(0.5)
+    sympy.simplify(turn.T * turn.diff(x)).applyfunc(sympy.trigsimp)
+    sympy.integrate(sympy.sin(x), x)
+    sympy.series(sympy.sin(x), x, 0, 4)
+    sympy.Matrix([[0, x], [0, 0]]).exp()
 
 
 def preload():
