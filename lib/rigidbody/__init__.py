@@ -1,8 +1,9 @@
 """rigidbody: rotations in 3D for the executable textbook (Lynch & Park, Modern Robotics, ch. 3).
 
 Public modules, one concept each: skew (skew, vee), rotation (is_rotation), exponential (exp3,
-rot, axis_angle, expm_series), logarithm (log3), angular_velocity; plot (figures), sym (sympy
-twins) and checks (the chapters' equation checks).
+rot, axis_angle, expm_series), logarithm (log3), angular_velocity, integration (euler_step,
+exp_step, rk4_step, integrate, orthonormalize); plot (figures), sym (sympy twins) and checks (the
+chapters' equation checks).
 
 Every function takes one item or a batch along leading axes, and takes one of two paths:
 
@@ -28,6 +29,7 @@ Adding a function (say, the left Jacobian of a later chapter):
 
 from .angular_velocity import body_angular_velocity, spatial_angular_velocity
 from .exponential import axis_angle, exp3, expm_series, rot
+from .integration import euler_step, exp_step, integrate, orthonormalize, rk4_step
 from .logarithm import log3
 from .rotation import is_rotation
 from .skew import skew, vee
@@ -35,10 +37,15 @@ from .skew import skew, vee
 __all__ = [
     "axis_angle",
     "body_angular_velocity",
+    "euler_step",
     "exp3",
+    "exp_step",
     "expm_series",
+    "integrate",
     "is_rotation",
     "log3",
+    "orthonormalize",
+    "rk4_step",
     "rot",
     "skew",
     "spatial_angular_velocity",

@@ -286,3 +286,58 @@ def spatial_velocity_matrix(R, Rdot):
 def body_velocity_matrix(R, Rdot):
     """[ω_b] = R^T Ṙ for each pair (..., 3, 3) (eq-omega-b)."""
     return np.swapaxes(R, -1, -2) @ Rdot
+
+
+# --- integrating angular velocity: the update rules (eq-euler-step, eq-exp-body, eq-rk4) -------
+
+def rate_product(R, w, body):
+    """R[ω] (``body``: each row of R crossed with ω) or [ω]R (else: ω crossed with each column of R),
+    for R (n, 3, 3) and w (n, 3), as ``_one.rate_product``."""
+    if body:
+        return np.cross(R, w[:, None, :])
+    return np.swapaxes(np.cross(w[:, None, :], np.swapaxes(R, -1, -2)), -1, -2)
+
+
+def euler_step(R, w, dt, body):
+    """R + dt R[ω] or R + dt [ω]R for each item (eq-euler-step)."""
+    return R + dt * rate_product(R, w, body)
+
+
+def exp_step(R, w, dt, body):
+    """R e^[ω dt] or e^[ω dt] R for each item (eq-exp-body, eq-exp-space)."""
+    turn = exp3(w * dt)
+    return R @ turn if body else turn @ R
+
+
+def rk4_step(R, w_start, w_mid, w_end, dt, body):
+    """The classical Runge-Kutta step on the entries of each R (eq-rk4), as ``_one.rk4_step``."""
+    k1 = rate_product(R, w_start, body)
+    k2 = rate_product(R + dt / 2 * k1, w_mid, body)
+    k3 = rate_product(R + dt / 2 * k2, w_mid, body)
+    k4 = rate_product(R + dt * k3, w_end, body)
+    return R + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
+# --- back onto SO(3) (eq-polar-newton, eq-gram-schmidt) -----------------------------------------
+
+def determinants(M):
+    """det M for each M (n, 3, 3), expanded along the first row as ``_one.cofactors`` does."""
+    m = M.reshape(-1, 9).T
+    return (m[0] * (m[4] * m[8] - m[5] * m[7]) + m[1] * (m[5] * m[6] - m[3] * m[8])
+            + m[2] * (m[3] * m[7] - m[4] * m[6]))
+
+
+def polar(M):
+    """The orthogonal polar factor U V^T of each M = U Σ V^T (n, 3, 3), det M > 0: LAPACK's SVD,
+    where the one-item path (``_one.polar``) iterates; both give the rotation nearest to M."""
+    U, _, Vt = np.linalg.svd(M)
+    return U @ Vt
+
+
+def gram_schmidt(M):
+    """Gram-Schmidt on the columns of each M (n, 3, 3), det M > 0, as ``_one.gram_schmidt``."""
+    m1, m2 = M[..., :, 0], M[..., :, 1]
+    q1 = m1 / vector_norms(m1)[:, None]
+    across = m2 - np.einsum("ni,ni->n", q1, m2)[:, None] * q1  # m2 - (q1 · m2) q1
+    q2 = across / vector_norms(across)[:, None]
+    return np.stack([q1, q2, np.cross(q1, q2)], axis=-1)

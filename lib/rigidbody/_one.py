@@ -270,3 +270,153 @@ def angular_velocity_if_valid(R, Rdot, velocity_matrix, rotation_tol, tangent_to
     if not is_rotation_quick(R, rotation_tol):
         return None
     return vee_if_skew(velocity_matrix(R, Rdot), tangent_tol)
+
+
+# --- integrating angular velocity: one step of each update rule (chapter 5) ------------------
+
+def product(A, B):
+    """The matrix product A B of two 3x3 matrices.
+
+    >>> product(skew(0.0, 0.0, 1.0), skew(0.0, 0.0, 1.0))
+    (-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0)
+    """
+    a11, a12, a13, a21, a22, a23, a31, a32, a33 = A
+    b11, b12, b13, b21, b22, b23, b31, b32, b33 = B
+    return (a11 * b11 + a12 * b21 + a13 * b31, a11 * b12 + a12 * b22 + a13 * b32, a11 * b13 + a12 * b23 + a13 * b33,
+            a21 * b11 + a22 * b21 + a23 * b31, a21 * b12 + a22 * b22 + a23 * b32, a21 * b13 + a22 * b23 + a23 * b33,
+            a31 * b11 + a32 * b21 + a33 * b31, a31 * b12 + a32 * b22 + a33 * b32, a31 * b13 + a32 * b23 + a33 * b33)
+
+
+def rate_product(R, w, body):
+    """R[ω] (``body``: row i of R[ω] is row i of R crossed with ω) or [ω]R (else: column j of
+    [ω]R is ω crossed with column j of R), the right-hand side of Ṙ = R[ω_b] = [ω_s]R (eq-kinematics).
+
+    >>> rate_product(IDENTITY, (0.0, 0.0, 1.0), True) == skew(0.0, 0.0, 1.0)
+    True
+    """
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    x, y, z = w
+    if body:  # (r_i1, r_i2, r_i3) × (x, y, z)
+        return (r12 * z - r13 * y, r13 * x - r11 * z, r11 * y - r12 * x,
+                r22 * z - r23 * y, r23 * x - r21 * z, r21 * y - r22 * x,
+                r32 * z - r33 * y, r33 * x - r31 * z, r31 * y - r32 * x)
+    return (y * r31 - z * r21, y * r32 - z * r22, y * r33 - z * r23,  # (x, y, z) × (r_1j, r_2j, r_3j)
+            z * r11 - x * r31, z * r12 - x * r32, z * r13 - x * r33,
+            x * r21 - y * r11, x * r22 - y * r12, x * r23 - y * r13)
+
+
+def plus(R, s, K):
+    """R + s K, entry by entry.
+
+    >>> plus(IDENTITY, 2.0, IDENTITY)[:3]
+    (3.0, 0.0, 0.0)
+    """
+    return tuple(r + s * k for r, k in zip(R, K, strict=True))
+
+
+def euler_step(R, w, dt, body):
+    """R + dt R[ω] (body rates) or R + dt [ω]R (fixed-frame rates): explicit Euler (eq-euler-step).
+
+    >>> euler_step(IDENTITY, (0.0, 0.0, 1.0), 0.5, True)[:3]
+    (1.0, -0.5, 0.0)
+    """
+    return plus(R, dt, rate_product(R, w, body))
+
+
+def exp_step(R, w, dt, body):
+    """R e^[ω dt] (body rates, eq-exp-body) or e^[ω dt] R (fixed-frame rates, eq-exp-space).
+
+    >>> [round(r, 12) + 0.0 for r in exp_step(IDENTITY, (0.0, 0.0, 1.0), math.pi / 2, True)][:3]
+    [0.0, -1.0, 0.0]
+    """
+    x, y, z = w
+    turn = exp3(x * dt, y * dt, z * dt)
+    return product(R, turn) if body else product(turn, R)
+
+
+def rk4_step(R, w_start, w_mid, w_end, dt, body):
+    """The classical Runge-Kutta step on the entries of R (eq-rk4), with the rates at the start,
+    the middle and the end of the step.
+
+    >>> rk4_step(IDENTITY, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.1, True) == IDENTITY
+    True
+    """
+    k1 = rate_product(R, w_start, body)
+    k2 = rate_product(plus(R, dt / 2, k1), w_mid, body)
+    k3 = rate_product(plus(R, dt / 2, k2), w_mid, body)
+    k4 = rate_product(plus(R, dt, k3), w_end, body)
+    return tuple(r + dt / 6 * (a + 2 * b + 2 * c + d) for r, a, b, c, d in zip(R, k1, k2, k3, k4, strict=True))
+
+
+# --- back onto SO(3): the nearest rotation and Gram-Schmidt (chapter 5) ----------------------
+
+def cofactors(M):
+    """The cofactor matrix cof(M) = det(M) M^{-T} and det M (eq-cross-rotate: cof(M)(a × b) = (Ma) × (Mb)).
+
+    Row i of cof(M) is column j of M crossed with column k of M, for (i, j, k) = (1, 2, 3), (2, 3, 1), (3, 1, 2).
+
+    >>> cofactors((2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0))
+    ((1.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 2.0), 2.0)
+    """
+    m11, m12, m13, m21, m22, m23, m31, m32, m33 = M
+    c11, c12, c13 = m22 * m33 - m23 * m32, m23 * m31 - m21 * m33, m21 * m32 - m22 * m31
+    c21, c22, c23 = m13 * m32 - m12 * m33, m11 * m33 - m13 * m31, m12 * m31 - m11 * m32
+    c31, c32, c33 = m12 * m23 - m13 * m22, m13 * m21 - m11 * m23, m11 * m22 - m12 * m21
+    return (c11, c12, c13, c21, c22, c23, c31, c32, c33), m11 * c11 + m12 * c12 + m13 * c13
+
+
+def frobenius(M):
+    """|M|_F, the root of the sum of the squared entries (math.hypot: no overflow, no underflow)."""
+    return math.hypot(*M)
+
+
+#: Newton's iteration for the polar factor drops its scaling once an iteration changes X by less than this.
+POLAR_UNSCALED = 1e-2
+#: ... and stops once an iteration changes no entry by more than this (a few units in the last place).
+POLAR_CONVERGED = 8 * 2.0 ** -52
+
+
+def polar(M):
+    """The rotation nearest to M (det M > 0): the orthogonal factor Q of the polar decomposition M = Q S,
+    by Newton's iteration X <- (X + X^{-T})/2 (eq-polar-newton) from X = M.
+
+    Far from convergence each X is first scaled by γ = (|X^{-1}|_F / |X|_F)^{1/2}, which leaves Q
+    unchanged and makes the iteration converge in a few steps from any M (Higham 1986); near it,
+    the iteration converges quadratically, and it stops when no entry moves by more than a few
+    units in the last place. X^{-T} = cof(X)/det X.
+
+    >>> [round(q, 12) + 0.0 for q in polar((2.0, 0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 1.0))]
+    [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+    """
+    X, scaled = M, True
+    for _ in range(100):  # converges in under 10 for every M with det M / (|M|_F^2/3)^(3/2) >= 1e-12
+        cof, det = cofactors(X)
+        inverse_transpose = tuple(c / det for c in cof)
+        gamma = math.sqrt(frobenius(inverse_transpose) / frobenius(X)) if scaled else 1.0
+        nxt = tuple((gamma * x + y / gamma) / 2 for x, y in zip(X, inverse_transpose, strict=True))
+        change = max(abs(a - b) for a, b in zip(nxt, X, strict=True))
+        X = nxt
+        scaled = scaled and change > POLAR_UNSCALED
+        if change <= POLAR_CONVERGED:
+            break
+    return X
+
+
+def gram_schmidt(M):
+    """The rotation whose first column is along column 1 of M and whose first two span columns 1
+    and 2 of M (eq-gram-schmidt): q1 = m1/|m1|, q2 = the part of m2 across q1, normalised, q3 = q1 × q2.
+
+    >>> gram_schmidt((2.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 3.0))
+    (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+    """
+    m11, m12, _, m21, m22, _, m31, m32, _ = M  # the third column only decides the sign: det M > 0
+    norm1 = math.hypot(m11, m21, m31)
+    a1, a2, a3 = m11 / norm1, m21 / norm1, m31 / norm1  # q1
+    along = a1 * m12 + a2 * m22 + a3 * m32  # q1 · m2
+    u1, u2, u3 = m12 - along * a1, m22 - along * a2, m32 - along * a3  # m2 - (q1 · m2) q1
+    norm2 = math.hypot(u1, u2, u3)
+    b1, b2, b3 = u1 / norm2, u2 / norm2, u3 / norm2  # q2
+    c1, c2, c3 = a2 * b3 - a3 * b2, a3 * b1 - a1 * b3, a1 * b2 - a2 * b1  # q3 = q1 × q2
+    return (a1, b1, c1,
+            a2, b2, c2,
+            a3, b3, c3)
