@@ -85,6 +85,38 @@ def tangent(R, v):
 
 TANGENT_CASES = [(R, tangent(R, w)) for R, w in zip(HARD_R, HARD[::-1], strict=True)]
 
+#: Rates for the update rules: the hard vectors scaled to at most 3 rad/s, so that a step of 0.01 s
+#: turns by at most 0.03 rad (a step that overflows is an error on both paths, tested elsewhere).
+RATES = [w * (3.0 / max(3.0, float(np.linalg.norm(w)))) for w in HARD[::-1]]
+RATE_CASES = [(R, w) for R, w in zip(HARD_R, RATES, strict=True)]
+#: Matrices that drifted off SO(3): each hard rotation after one Euler step of 0.1 s, and perturbed.
+DRIFTED = [R @ (np.eye(3) + 0.1 * rb.skew(w)) for R, w in RATE_CASES] + [R + 1e-3 * np.cos(np.arange(9.0)).reshape(3, 3)
+                                                                         for R in HARD_R]
+
+
+#: The one-item path finds the nearest rotation by Newton's iteration, the batch path by LAPACK's
+#: SVD: two algorithms, which agree to a few tens of units in the last place (at most 17 measured
+#: on these cases), not to ULPS; their comparisons get 4 times the scale.
+POLAR_SCALE = {None: 1.0, "svd": 4.0, "qr": 1.0}
+
+
+def integrate_paths_agree(R0, w):
+    """Every rule and re-orthonormalisation over three samples (w, w/2, -w), one trajectory and a batch of one."""
+    samples = np.stack([w, 0.5 * w, -w])
+    for rule in ("euler", "exp", "midpoint", "rk4"):
+        for method in (None, "svd", "qr"):
+            one = rb.integrate(R0, samples, 0.01, rule=rule, reorthonormalize=method)
+            batch = rb.integrate(R0[None], samples[None], 0.01, rule=rule, reorthonormalize=method)[0]
+            if not agree_within_scale(one, batch, POLAR_SCALE[method]):
+                return False
+    return True
+
+
+def orthonormalize_paths_agree(M):
+    """Newton's iteration (one item) and LAPACK's SVD (a batch) give the same nearest rotation; Gram-Schmidt too."""
+    return all(agree_within_scale(rb.orthonormalize(M, method), rb.orthonormalize(M[None], method)[0],
+                                  POLAR_SCALE[method]) for method in ("svd", "qr"))
+
 #: function name -> (agreement test, its arguments on the hard cases)
 PATHS = {
     "skew": (vector_paths_agree(rb.skew), [(w,) for w in HARD]),
@@ -96,6 +128,11 @@ PATHS = {
     "log3": (log3_paths_agree, [(R,) for R in HARD_R]),
     "spatial_angular_velocity": (vector_paths_agree(rb.spatial_angular_velocity), TANGENT_CASES),
     "body_angular_velocity": (vector_paths_agree(rb.body_angular_velocity), TANGENT_CASES),
+    "euler_step": (vector_paths_agree(lambda R, w: rb.euler_step(R, w, 0.01)), RATE_CASES),
+    "exp_step": (vector_paths_agree(lambda R, w: rb.exp_step(R, w, 0.01)), RATE_CASES),
+    "rk4_step": (vector_paths_agree(lambda R, w: rb.rk4_step(R, w, 0.9 * w, -w, 0.01, frame="space")), RATE_CASES),
+    "integrate": (integrate_paths_agree, RATE_CASES),
+    "orthonormalize": (orthonormalize_paths_agree, [(M,) for M in DRIFTED]),
 }
 
 

@@ -318,7 +318,7 @@ def rk4_step(R, w_start, w_mid, w_end, dt, body):
     return R + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
-# --- back onto SO(3) (eq-polar-newton, eq-gram-schmidt) -----------------------------------------
+# --- back onto SO(3): the nearest rotation and Gram-Schmidt (eq-gram-schmidt) ------------------
 
 def determinants(M):
     """det M for each M (n, 3, 3), expanded along the first row as ``_one.cofactors`` does."""

@@ -378,7 +378,7 @@ POLAR_CONVERGED = 8 * 2.0 ** -52
 
 def polar(M):
     """The rotation nearest to M (det M > 0): the orthogonal factor Q of the polar decomposition M = Q S,
-    by Newton's iteration X <- (X + X^{-T})/2 (eq-polar-newton) from X = M.
+    by Newton's iteration X <- (X + X^{-T})/2 from X = M (chapter 5, section "Back onto SO(3)").
 
     Far from convergence each X is first scaled by γ = (|X^{-1}|_F / |X|_F)^{1/2}, which leaves Q
     unchanged and makes the iteration converge in a few steps from any M (Higham 1986); near it,

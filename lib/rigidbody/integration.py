@@ -3,9 +3,9 @@ r"""Integrating angular velocity (book chapter 5): orientation from the rates a 
 :math:`\dot R = R[\omega_b] = [\omega_s]R` (eq-kinematics) is integrated step by step from
 samples of :math:`\omega`: explicit Euler (eq-euler-step), the exponential update in the body or
 the fixed frame (eq-exp-body, eq-exp-space), the same fed with the rate at the middle of the step
-(eq-exp-midpoint) and the classical Runge-Kutta method on the matrix entries (eq-rk4).
+(eq-exp-body) and the classical Runge-Kutta method on the matrix entries (eq-rk4).
 :func:`integrate` runs a whole record of samples; :func:`orthonormalize` puts a matrix that has
-drifted off SO(3) back onto it (eq-polar-newton, eq-gram-schmidt).
+drifted off SO(3) back onto it (the nearest rotation, or Gram-Schmidt: eq-gram-schmidt).
 
 Euler and Runge-Kutta steps take any 3x3 matrix, rotation or not: they drift off SO(3), and the
 next step goes on from wherever the last one ended.
@@ -32,7 +32,7 @@ def euler_step(R, omega, dt, frame="body"):
     :math:`R + \Delta t\,R[\omega]` (body rates) or :math:`R + \Delta t\,[\omega]R` (fixed-frame rates).
 
     The result is not a rotation: each step stretches :math:`R` across :math:`\omega` by
-    :math:`\sqrt{1 + \Delta t^2\|\omega\|^2}` (:eq:`eq-euler-det`).
+    :math:`\sqrt{1 + \Delta t^2\|\omega\|^2}` (:eq:`eq-euler-gram`).
 
     Parameters
     ----------
@@ -80,7 +80,7 @@ def exp_step(R, omega, dt, frame="body"):
     :math:`R\,e^{[\omega]\Delta t}` (body rates) or :math:`e^{[\omega]\Delta t}R` (fixed-frame rates).
 
     Exact when :math:`\omega` is constant over the step, and a rotation whenever ``R`` is one.
-    Fed with the rate at the middle of the step it is the midpoint rule (:eq:`eq-exp-midpoint`).
+    Fed with the rate at the middle of the step it is the midpoint rule, of order 2.
 
     Parameters
     ----------
@@ -122,7 +122,7 @@ def rk4_step(R, omega_start, omega_mid, omega_end, dt, frame="body"):
     r"""One step of the classical Runge-Kutta method on the nine entries of :math:`R` (:eq:`eq-rk4`).
 
     Its stages read the rate at the start, the middle and the end of the step. Its local error is
-    :math:`O(\Delta t^5)` (:eq:`eq-rk4-local`); it drifts off SO(3) slowly (:eq:`eq-rk4-gram`).
+    :math:`O(\Delta t^5)` (:eq:`eq-rk4`); it drifts off SO(3) slowly (:eq:`eq-rk4-shrink`).
 
     Parameters
     ----------
@@ -173,7 +173,7 @@ def integrate(R0, omega, dt, rule="exp", frame="body", reorthonormalize=None):
     ============  ==============================================  ===================
     "euler"       :math:`t_j` (:eq:`eq-euler-step`)               n
     "exp"         :math:`t_j` (:eq:`eq-exp-body`)                 n
-    "midpoint"    :math:`t_j + \Delta t/2` (:eq:`eq-exp-midpoint`)  n
+    "midpoint"    :math:`t_j + \Delta t/2` (:eq:`eq-exp-body`)    n
     "rk4"         :math:`j\,\Delta t/2` (:eq:`eq-rk4`)             (n - 1)/2, n odd
     ============  ==============================================  ===================
 
@@ -208,9 +208,9 @@ def integrate(R0, omega, dt, rule="exp", frame="body", reorthonormalize=None):
 
     Notes
     -----
-    One trajectory takes the one-item path (a loop over ``_one.euler_step``, ``_one.exp_step`` or
-    ``_one.rk4_step``, Python floats); a batch of trajectories the vectorised one, all of them a
-    step at a time (``_batch``).
+    One trajectory takes the one-item path (``_one.euler_step``, ``_one.exp_step`` or
+    ``_one.rk4_step`` in a loop, Python floats); a batch of trajectories the vectorised one, all of
+    them a step at a time (``_batch``).
 
     Examples
     --------
@@ -242,7 +242,7 @@ def integrate(R0, omega, dt, rule="exp", frame="body", reorthonormalize=None):
 
 
 def orthonormalize(M, method="svd"):
-    r"""Put a matrix that has drifted off SO(3) back onto it (:eq:`eq-polar-newton`, :eq:`eq-gram-schmidt`).
+    r"""Put a matrix that has drifted off SO(3) back onto it (:eq:`eq-gram-schmidt`).
 
     The nearest rotation (``"svd"``) or Gram-Schmidt on its columns (``"qr"``).
 
