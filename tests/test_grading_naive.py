@@ -44,8 +44,43 @@ def expm_series(A, n_terms):
     return total
 """
 
+EXP_STEP = """
+def exp_step(R, omega_b, h):
+    turn = np.asarray(omega_b, dtype=float) * h
+    theta = np.linalg.norm(turn)
+    a1, a2, a3 = turn / theta
+    K = np.array([[0.0, -a3, a2], [a3, 0.0, -a1], [-a2, a1, 0.0]])
+    return {}
+"""
+ROTATION = "(np.eye(3) + np.sin(theta) * K + (1 - np.cos(theta)) * (K @ K))"
+
 #: (exercise, question, what the student wrote, the case that catches it, the mistake named there or None)
 NAIVE = [
+    ("ex05-integrating-angular-velocity", "q1", EXP_STEP.format(ROTATION + " @ np.asarray(R)"),
+     "about the body's x-axis from Rot(z, 0.3)", "the turn on the left of R"),
+    ("ex05-integrating-angular-velocity", "q2", EXP_STEP.format("np.asarray(R) @ " + ROTATION) + """
+def integrate_gyro(R0, samples, h):
+    out = [np.asarray(R0, dtype=float)]
+    for w in samples[:-1]:
+        out.append(exp_step(out[-1], w, h))
+    return np.array(out)
+""", "the worked example's motion, 11 samples at h = 0.1", "each step fed the sample at its start"),
+    ("ex05-integrating-angular-velocity", "q4", """
+def nearest_rotation(M):
+    Q, T = np.linalg.qr(M)
+    return Q * np.sign(np.diagonal(T, axis1=-2, axis2=-1))[..., None, :]
+""", "an Euler step from a rotation", "Gram-Schmidt on the columns"),
+    ("ex05-integrating-angular-velocity", "q4", """
+def nearest_rotation(M):
+    if np.linalg.det(M) <= 0:
+        raise ValueError("not a rotation")
+    U, _, Vt = np.linalg.svd(M)
+    return U @ Vt
+""", "a stack of three drifted matrices", None),
+    ("ex05-integrating-angular-velocity", "q5", """
+def convergence_order(steps, errors):
+    return (np.log(errors[-1]) - np.log(errors[0])) / (np.log(steps[-1]) - np.log(steps[0]))
+""", "a fourth-order method, measured", "the slope between the first and last points"),
     ("ex04-exponential-coordinates", "q3", NAIVE_LOG3, "a product near a half turn, pi - 1e-10", None),
     ("ex04-exponential-coordinates", "q2", "def rotation_angle(R):\n    return np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))",
      "theta = 1e-9", None),
