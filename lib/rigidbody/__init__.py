@@ -1,8 +1,10 @@
 """rigidbody: rotations in 3D for the executable textbook (Lynch & Park, Modern Robotics, ch. 3).
 
 Public modules, one concept each: skew (skew, vee), rotation (is_rotation), exponential (exp3,
-rot, axis_angle, expm_series), logarithm (log3), angular_velocity; plot (figures), sym (sympy
-twins) and checks (the chapters' equation checks).
+rot, axis_angle, expm_series), logarithm (log3), angular_velocity, jacobians (the left and right
+Jacobians of the exponential and their inverses), geodesic (rotation_distance, slerp), quaternion
+(unit quaternions, scalar first), euler (ZYX Euler angles and their rate map); plot (figures), sym
+(sympy twins) and checks (the chapters' equation checks).
 
 Every function takes one item or a batch along leading axes, and takes one of two paths:
 
@@ -27,20 +29,37 @@ Adding a function (say, the left Jacobian of a later chapter):
 """
 
 from .angular_velocity import body_angular_velocity, spatial_angular_velocity
+from .euler import euler_zyx_from_rotation, euler_zyx_rate_map, rotation_from_euler_zyx
 from .exponential import axis_angle, exp3, expm_series, rot
+from .geodesic import rotation_distance, slerp
+from .jacobians import left_jacobian, left_jacobian_inverse, right_jacobian, right_jacobian_inverse
 from .logarithm import log3
+from .quaternion import quaternion_conjugate, quaternion_from_rotation, quaternion_product, rotation_from_quaternion
 from .rotation import is_rotation
 from .skew import skew, vee
 
 __all__ = [
     "axis_angle",
     "body_angular_velocity",
+    "euler_zyx_from_rotation",
+    "euler_zyx_rate_map",
     "exp3",
     "expm_series",
     "is_rotation",
+    "left_jacobian",
+    "left_jacobian_inverse",
     "log3",
+    "quaternion_conjugate",
+    "quaternion_from_rotation",
+    "quaternion_product",
+    "right_jacobian",
+    "right_jacobian_inverse",
     "rot",
+    "rotation_distance",
+    "rotation_from_euler_zyx",
+    "rotation_from_quaternion",
     "skew",
+    "slerp",
     "spatial_angular_velocity",
     "vee",
 ]

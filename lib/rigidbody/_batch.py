@@ -15,6 +15,7 @@ holds every function here to its one-item twin in ``_one.py``.
 import numpy as np
 
 from ._blocks import map_blocks
+from ._one import ONE_MINUS_HALF_COT_SERIES, ONE_MINUS_SINC_SERIES, SERIES_BELOW
 from ._validate import norm_overflows, vector_norms
 
 #: exp3 clamps θ to at least this: sin(θ/2)/θ at θ = 0 becomes its exact limit 1/2.
@@ -154,9 +155,20 @@ def _exp3_block(w, R):
     np.sqrt(theta, out=theta)  # θ
     sin_half_over_theta, cos_half = _half_angle_terms(theta)
     q = np.multiply(w, sin_half_over_theta, out=w)  # q = sin(θ/2) ω̂ (in w's buffer)
-    q_squares = np.multiply(q, q, out=squares)  # q_x^2, q_y^2, q_z^2 (in squares' buffer)
-    cos_half_squared = np.multiply(cos_half, cos_half, out=theta)  # c^2 (in θ's buffer: θ is no longer needed)
-    scratch = sin_half_over_theta  # no longer needed either: its buffer holds the terms below in turn
+    # the rotation of the unit quaternion (c, q); the buffers of θ and sin(θ/2)/θ are no longer needed
+    _rotation_from_quaternion_block(cos_half, q, R, squares, theta, sin_half_over_theta)
+
+
+def _rotation_from_quaternion_block(cos_half, q, R, q_squares, cos_half_squared, scratch):
+    """R = I + 2c [q] + 2 [q]^2 for unit quaternions (c, q): c = ``cos_half`` (m,), q (3, m); R (9, m)
+    receives R_ij. ``q_squares`` (3, m), ``cos_half_squared`` and ``scratch`` (m,) are buffers for the
+    terms below, and ``cos_half`` is overwritten (it ends holding 2c).
+
+    Entry by entry as in ``_one.rotation_from_quaternion``: R_ii = c^2 + q_i^2 - (q_j^2 + q_k^2),
+    R_ij = 2 q_i q_j - 2c q_k and R_ji = 2 q_i q_j + 2c q_k for (i, j, k) = (x, y, z), (y, z, x), (z, x, y).
+    """
+    np.multiply(q, q, out=q_squares)  # q_x^2, q_y^2, q_z^2
+    np.multiply(cos_half, cos_half, out=cos_half_squared)  # c^2
     for i, j, k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
         others = np.add(q_squares[j], q_squares[k], out=scratch)  # q_j^2 + q_k^2
         diagonal = np.add(cos_half_squared, q_squares[i], out=R[entry(i, i)])  # c^2 + q_i^2
@@ -283,6 +295,184 @@ def spatial_velocity_matrix(R, Rdot):
     return Rdot @ np.swapaxes(R, -1, -2)
 
 
-def body_velocity_matrix(R, Rdot):
-    """[ω_b] = R^T Ṙ for each pair (..., 3, 3) (eq-omega-b)."""
-    return np.swapaxes(R, -1, -2) @ Rdot
+def transpose_product(A, B):
+    """A^T B for each pair (..., 3, 3)."""
+    return np.swapaxes(A, -1, -2) @ B
+
+
+#: [ω_b] = R^T Ṙ for each pair (..., 3, 3) (eq-omega-b): the product R^T Ṙ
+body_velocity_matrix = transpose_product
+
+
+# --- distance and interpolation (eq-distance-trace, eq-slerp) --------------------------------
+
+def rotation_distance(R1, R2):
+    """|log3(R_1^T R_2)| for each pair of a batch (n, 3, 3) -> (n,)."""
+    w, _ = log3(transpose_product(R1, R2), check=False)
+    return vector_norms(w)
+
+
+def slerp(R1, R2, s):
+    """R_1 e^{[s w]} with w = log3(R_1^T R_2), for R1, R2 (n, 3, 3) and s (n,) -> (n, 3, 3)."""
+    w, _ = log3(transpose_product(R1, R2), check=False)
+    return R1 @ exp3(w * s[:, None])
+
+
+# --- the derivative of the exponential (eq-left-jacobian, eq-jacobian-inverse) ------------------
+
+def _series(coefficients, theta):
+    """sum_k coefficients[k] θ^(2k+2) for each θ, by Horner's rule in θ^2 (as ``_one._series``)."""
+    t = theta * theta
+    total = np.zeros_like(theta)
+    for c in reversed(coefficients):
+        total *= t
+        total += c
+    total *= t
+    return total
+
+
+def _one_minus_sinc(theta):
+    """B(θ) = 1 - sin θ/θ for each θ >= 0 (as ``_one.one_minus_sinc``)."""
+    large = np.maximum(theta, SERIES_BELOW)  # where the closed form is used; no division by 0
+    return np.where(theta < SERIES_BELOW, _series(ONE_MINUS_SINC_SERIES, np.minimum(theta, SERIES_BELOW)),
+                    1.0 - np.sin(large) / large)
+
+
+def _one_minus_half_cot(theta):
+    """C(θ) = 1 - (θ/2) cot(θ/2) for each θ >= 0 (as ``_one.one_minus_half_cot``)."""
+    half = np.maximum(theta, SERIES_BELOW) / 2
+    with np.errstate(over="ignore"):  # past float range near 2πk for huge θ: the caller refuses it
+        closed = 1.0 - half * np.cos(half) / np.sin(half)
+    return np.where(theta < SERIES_BELOW, _series(ONE_MINUS_HALF_COT_SERIES, np.minimum(theta, SERIES_BELOW)), closed)
+
+
+def _identity_plus(u, a, b):
+    """I + a [u] + b [u]^2 for unit rows u (n, 3) and a, b (n,), with [u]^2 = u u^T - I (as ``_one.identity_plus``)."""
+    squares = u * u
+    J = b[:, None, None] * (u[:, :, None] * u[:, None, :])  # b u u^T off the diagonal
+    J += a[:, None, None] * skew(u)  # + a [u]
+    for i, j, k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+        J[:, i, i] = 1.0 - b * (squares[:, j] + squares[:, k])  # 1 - b (u_j^2 + u_k^2)
+    return J
+
+
+def _axes_and_angles(phi):
+    """(u, θ): θ = |φ| and u = φ/θ for each row of phi (n, 3), u = 0 where θ = 0."""
+    theta = vector_norms(phi)
+    return phi / np.where(theta > 0, theta, 1.0)[:, None], theta
+
+
+def left_jacobian(phi):
+    """J_l(φ) = I + A [u] + B [u]^2 for each row of phi (n, 3) -> (n, 3, 3) (as ``_one.left_jacobian``)."""
+    u, theta = _axes_and_angles(phi)
+    safe = np.maximum(theta, TINY)  # A = 2 sin^2(θ/2)/θ is 0 at θ = 0 (where u = 0 anyway)
+    return _identity_plus(u, 2.0 * np.sin(safe / 2) ** 2 / safe, _one_minus_sinc(theta))
+
+
+def left_jacobian_inverse(phi):
+    """J_l(φ)^{-1} = I - (θ/2) [u] + C [u]^2 for each row of phi (n, 3) (as ``_one.left_jacobian_inverse``)."""
+    u, theta = _axes_and_angles(phi)
+    return _identity_plus(u, -theta / 2, _one_minus_half_cot(theta))
+
+
+# --- unit quaternions (eq-rotation-from-quaternion, eq-quaternion-entries, eq-quaternion-product) ---
+
+def rotation_from_quaternion(q):
+    """R for each unit quaternion q (n, 4), scalar first -> (n, 3, 3) (as ``_one.rotation_from_quaternion``)."""
+    (R,) = map_blocks(_quaternion_block, q, (9,))
+    return R.reshape(-1, 3, 3)
+
+
+def _quaternion_block(q, R):
+    """One block of rotation_from_quaternion: q (4, m) holds q_0 ... q_3 (a scratch copy); R (9, m) receives R_ij."""
+    buffers = np.empty((5, q.shape[1]))
+    _rotation_from_quaternion_block(q[0], q[1:], R, buffers[:3], buffers[3], buffers[4])
+
+
+def quaternion_from_rotation(R):
+    """The unit quaternion of each R (n, 3, 3), q_0 >= 0 (as ``_one.quaternion_from_rotation``) -> (n, 4).
+
+    Every item computes the four candidates (one per choice of the largest 4 q_i^2) and keeps the
+    one ``_one.quaternion_from_rotation`` picks; the loop runs over the four choices, not the items.
+    """
+    r = R.reshape(-1, 9).T  # r[entry(i, j)] is R_ij of every item
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = r
+    four_squares = np.stack([1 + r11 + r22 + r33, 1 + r11 - r22 - r33, 1 - r11 + r22 - r33, 1 - r11 - r22 + r33])
+    choice = np.argmax(four_squares, axis=0)  # the first of the largest, as _one's chain of tests
+    differences = (r32 - r23, r13 - r31, r21 - r12)  # 4 q_0 q_1, 4 q_0 q_2, 4 q_0 q_3
+    sums = {(1, 2): r12 + r21, (1, 3): r13 + r31, (2, 3): r23 + r32}  # 4 q_i q_j
+    q = np.empty((4, r.shape[1]))
+    for i in range(4):
+        chosen = choice == i
+        if not chosen.any():
+            continue
+        qi = np.sqrt(four_squares[i, chosen]) / 2
+        f = 1 / (4 * qi)
+        for j in range(4):
+            if j == i:
+                q[j, chosen] = qi
+            elif 0 in (i, j):
+                q[j, chosen] = differences[i + j - 1][chosen] * f
+            else:
+                q[j, chosen] = sums[min(i, j), max(i, j)][chosen] * f
+    nonzero = q != 0.0
+    first = np.take_along_axis(q, np.argmax(nonzero, axis=0)[None], axis=0)[0]  # the first nonzero component
+    q *= np.copysign(1 / np.sqrt(_dot(q[:3], q[:3]) + q[3] * q[3]), first)
+    return q.T
+
+
+def quaternion_product(p, q):
+    """p ⊗ q for quaternions (..., 4) that broadcast (as ``_one.quaternion_product``)."""
+    p0, pv = p[..., 0], p[..., 1:]
+    q0, qv = q[..., 0], q[..., 1:]
+    scalar = p0 * q0 - np.sum(pv * qv, axis=-1)
+    vector = p0[..., None] * qv + q0[..., None] * pv + np.cross(pv, qv)
+    return np.concatenate([scalar[..., None], vector], axis=-1)
+
+
+def quaternion_conjugate(q):
+    """(q_0, -q⃗) for each quaternion (..., 4)."""
+    return q * np.array([1.0, -1.0, -1.0, -1.0])
+
+
+# --- Euler angles ZYX (eq-euler-zyx, eq-euler-from-rotation, eq-euler-gamma, eq-euler-rates-s, -b) ---
+
+def rotation_from_euler_zyx(angles):
+    """Rot(ẑ, α) Rot(ŷ, β) Rot(x̂, γ) for each row (α, β, γ) of angles (..., 3) -> (..., 3, 3)."""
+    cos, sin = np.cos(angles), np.sin(angles)
+    ca, cb, cg = cos[..., 0], cos[..., 1], cos[..., 2]
+    sa, sb, sg = sin[..., 0], sin[..., 1], sin[..., 2]
+    R = np.empty((*angles.shape, 3))
+    R[..., 0, 0], R[..., 0, 1], R[..., 0, 2] = ca * cb, ca * sb * sg - sa * cg, ca * sb * cg + sa * sg
+    R[..., 1, 0], R[..., 1, 1], R[..., 1, 2] = sa * cb, sa * sb * sg + ca * cg, sa * sb * cg - ca * sg
+    R[..., 2, 0], R[..., 2, 1], R[..., 2, 2] = -sb, cb * sg, cb * cg
+    return R
+
+
+def euler_zyx_from_rotation(R):
+    """(α, β, γ) for each R (..., 3, 3) -> (..., 3) (as ``_one.euler_zyx_from_rotation``)."""
+    r11, r12, r13 = R[..., 0, 0], R[..., 0, 1], R[..., 0, 2]
+    r21, r22, r23 = R[..., 1, 0], R[..., 1, 1], R[..., 1, 2]
+    locked = (r11 == 0.0) & (r21 == 0.0)
+    alpha = np.where(locked, 0.0, np.arctan2(r21, r11))
+    beta = np.arctan2(-R[..., 2, 0], np.hypot(r11, r21))
+    sa, ca = np.sin(alpha), np.cos(alpha)
+    gamma = np.arctan2(r13 * sa - r23 * ca, r22 * ca - r12 * sa)
+    return np.stack([alpha, beta, gamma], axis=-1)
+
+
+def euler_zyx_rate_map(angles, frame):
+    """E_s or E_b for each row (α, β, γ) of angles (..., 3) -> (..., 3, 3) (as ``_one.euler_zyx_rate_map``)."""
+    cos, sin = np.cos(angles), np.sin(angles)
+    E = np.zeros((*angles.shape, 3))
+    if frame == "s":
+        ca, sa, cb, sb = cos[..., 0], sin[..., 0], cos[..., 1], sin[..., 1]
+        E[..., 0, 1], E[..., 0, 2] = -sa, ca * cb
+        E[..., 1, 1], E[..., 1, 2] = ca, sa * cb
+        E[..., 2, 0], E[..., 2, 2] = 1.0, -sb
+        return E
+    cb, sb, cg, sg = cos[..., 1], sin[..., 1], cos[..., 2], sin[..., 2]
+    E[..., 0, 0], E[..., 0, 2] = -sb, 1.0
+    E[..., 1, 0], E[..., 1, 1] = cb * sg, cg
+    E[..., 2, 0], E[..., 2, 1] = cb * cg, -sg
+    return E

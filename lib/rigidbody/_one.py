@@ -13,6 +13,7 @@ function turns the result into a numpy array.
 """
 
 import math
+from fractions import Fraction
 
 IDENTITY = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
 
@@ -133,17 +134,27 @@ def rot(wx, wy, wz, theta):
 
     Rodrigues' formula R = I + sin θ [ω̂] + (1 - cos θ) [ω̂]^2, with sin θ = 2 sin(θ/2) cos(θ/2)
     and 1 - cos θ = 2 sin^2(θ/2) (eq-half-angle), is R = I + 2c [q] + 2 [q]^2 with
-    q = sin(θ/2) ω̂ and c = cos(θ/2). With [q]^2 = q q^T - |q|^2 I (eq-skew-square) its entries
-    are R_ij = 2 q_i q_j ∓ 2c q_k off the diagonal and R_ii = 1 - 2 (q_j^2 + q_k^2) on it,
-    written c^2 + q_i^2 - (q_j^2 + q_k^2) (equal, as c^2 + |q|^2 = 1), which is more accurate
-    where R_ii is near -1. No 1 - cos θ is ever formed, so small angles keep every digit, and
-    θ = 0 needs no special case.
+    q = sin(θ/2) ω̂ and c = cos(θ/2): the rotation of the unit quaternion (c, q)
+    (:func:`rotation_from_quaternion`). No 1 - cos θ is ever formed, so small angles keep every
+    digit, and θ = 0 needs no special case.
 
     >>> [round(r, 12) + 0.0 for r in rot(0.0, 0.0, 1.0, math.pi / 2)]
     [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
     """
-    s, c = math.sin(theta / 2), math.cos(theta / 2)
-    qx, qy, qz = s * wx, s * wy, s * wz
+    s = math.sin(theta / 2)
+    return rotation_from_quaternion(math.cos(theta / 2), s * wx, s * wy, s * wz)
+
+
+def rotation_from_quaternion(c, qx, qy, qz):
+    """R = I + 2c [q] + 2 [q]^2 for a unit quaternion (c, q) = (c, qx, qy, qz) (eq-rotation-from-quaternion).
+
+    With [q]^2 = q q^T - |q|^2 I (eq-skew-square) its entries are R_ij = 2 q_i q_j ∓ 2c q_k off
+    the diagonal and R_ii = 1 - 2 (q_j^2 + q_k^2) on it, written c^2 + q_i^2 - (q_j^2 + q_k^2)
+    (equal, as c^2 + |q|^2 = 1), which is more accurate where R_ii is near -1.
+
+    >>> rotation_from_quaternion(1.0, 0.0, 0.0, 0.0) == IDENTITY
+    True
+    """
     cc, xx, yy, zz = c * c, qx * qx, qy * qy, qz * qz
     return ((cc + xx) - (yy + zz), 2 * (qx * qy - c * qz), 2 * (qx * qz + c * qy),
             2 * (qx * qy + c * qz), (cc + yy) - (xx + zz), 2 * (qy * qz - c * qx),
@@ -228,17 +239,21 @@ def spatial_velocity_matrix(R, Rdot):
             a31 * r11 + a32 * r12 + a33 * r13, a31 * r21 + a32 * r22 + a33 * r23, a31 * r31 + a32 * r32 + a33 * r33)
 
 
-def body_velocity_matrix(R, Rdot):
-    """[ω_b] = R^{-1} Ṙ = R^T Ṙ (eq-omega-b): entry (i, j) is column i of R dotted with column j of Ṙ.
+def transpose_product(A, B):
+    """A^T B: entry (i, j) is column i of A dotted with column j of B.
 
-    >>> body_velocity_matrix(IDENTITY, skew(0.0, 0.0, 1.0))
+    >>> transpose_product(IDENTITY, skew(0.0, 0.0, 1.0))
     (0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     """
-    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
-    a11, a12, a13, a21, a22, a23, a31, a32, a33 = Rdot
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = A
+    a11, a12, a13, a21, a22, a23, a31, a32, a33 = B
     return (r11 * a11 + r21 * a21 + r31 * a31, r11 * a12 + r21 * a22 + r31 * a32, r11 * a13 + r21 * a23 + r31 * a33,
             r12 * a11 + r22 * a21 + r32 * a31, r12 * a12 + r22 * a22 + r32 * a32, r12 * a13 + r22 * a23 + r32 * a33,
             r13 * a11 + r23 * a21 + r33 * a31, r13 * a12 + r23 * a22 + r33 * a32, r13 * a13 + r23 * a23 + r33 * a33)
+
+
+#: [ω_b] = R^{-1} Ṙ = R^T Ṙ (eq-omega-b): the product R^T Ṙ
+body_velocity_matrix = transpose_product
 
 
 def is_rotation_quick(R, tol):
@@ -270,3 +285,274 @@ def angular_velocity_if_valid(R, Rdot, velocity_matrix, rotation_tol, tangent_to
     if not is_rotation_quick(R, rotation_tol):
         return None
     return vee_if_skew(velocity_matrix(R, Rdot), tangent_tol)
+
+
+def product(A, B):
+    """A B: entry (i, j) is row i of A dotted with column j of B.
+
+    >>> product(skew(0.0, 0.0, 1.0), skew(0.0, 0.0, 1.0))
+    (-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0)
+    """
+    a11, a12, a13, a21, a22, a23, a31, a32, a33 = A
+    b11, b12, b13, b21, b22, b23, b31, b32, b33 = B
+    return (a11 * b11 + a12 * b21 + a13 * b31, a11 * b12 + a12 * b22 + a13 * b32, a11 * b13 + a12 * b23 + a13 * b33,
+            a21 * b11 + a22 * b21 + a23 * b31, a21 * b12 + a22 * b22 + a23 * b32, a21 * b13 + a22 * b23 + a23 * b33,
+            a31 * b11 + a32 * b21 + a33 * b31, a31 * b12 + a32 * b22 + a33 * b32, a31 * b13 + a32 * b23 + a33 * b33)
+
+
+# --- distance and interpolation: θ of R_1^T R_2 (eq-distance-trace), R_1 e^{[ω̂] s θ} (eq-slerp) ------
+
+def rotation_distance(R1, R2):
+    """The angle θ in [0, π] of the relative rotation R_1^T R_2 = e^{[ω̂]θ}: |log3(R_1^T R_2)| (eq-distance-trace).
+
+    >>> round(rotation_distance(IDENTITY, rot(0.0, 0.0, 1.0, 2.0)), 12)
+    2.0
+    """
+    return math.hypot(*log3(transpose_product(R1, R2)))
+
+
+def slerp(R1, R2, s):
+    """R(s) = R_1 e^{[ω̂] s θ}, the geodesic from R_1 (s = 0) to R_2 (s = 1), with ω̂θ = log3(R_1^T R_2) (eq-slerp).
+
+    >>> [round(r, 12) + 0.0 for r in slerp(IDENTITY, rot(0.0, 0.0, 1.0, 2.0), 0.5)] == [
+    ...     round(r, 12) + 0.0 for r in rot(0.0, 0.0, 1.0, 1.0)]
+    True
+    """
+    x, y, z = log3(transpose_product(R1, R2))
+    return product(R1, exp3(s * x, s * y, s * z))
+
+
+# --- the derivative of the exponential: J_l, J_r and their inverses (eq-left-jacobian, eq-jacobian-inverse) ---
+#
+# With θ = |φ| and the unit axis u = φ/θ, all four are I + a [u] + b [u]^2 (eq-left-jacobian,
+# eq-right-jacobian, eq-jacobian-inverse): J_l = I + A [u] + B [u]^2 with A = (1 - cos θ)/θ and
+# B = 1 - sin θ/θ; J_r = J_l(-φ); J_l^{-1} = I - (θ/2) [u] + C [u]^2 with C = 1 - (θ/2) cot(θ/2);
+# J_r^{-1} = J_l^{-1}(-φ). A = 2 sin^2(θ/2)/θ has no cancellation. B and C do, for small θ
+# (both start with θ^2): below SERIES_BELOW they come from their Taylor series, which there
+# converge to rounding within the terms kept (measured against 50-digit mpmath: B and C within
+# 2 units in the last place for every θ).
+
+#: Below this angle B(θ) and C(θ) are summed from their Taylor series in θ^2.
+SERIES_BELOW = 2.0
+
+
+def _bernoulli(n):
+    """The Bernoulli numbers B_0 ... B_n (B_1 = -1/2), exactly: B_m = -sum_{k<m} C(m+1, k) B_k/(m+1).
+
+    >>> [str(b) for b in _bernoulli(4)]
+    ['1', '-1/2', '1/6', '0', '-1/30']
+    """
+    numbers = [Fraction(1)]
+    for m in range(1, n + 1):
+        numbers.append(-sum(math.comb(m + 1, k) * numbers[k] for k in range(m)) / (m + 1))
+    return numbers
+
+
+#: 1 - sin θ/θ = θ^2/3! - θ^4/5! + θ^6/7! - ...: the coefficients of θ^2, θ^4, ...
+ONE_MINUS_SINC_SERIES = tuple((-1) ** (k + 1) / math.factorial(2 * k + 1) for k in range(1, 13))
+#: 1 - (θ/2) cot(θ/2) = θ^2/12 + θ^4/720 + ... = sum over n >= 1 of |B_2n| θ^2n/(2n)!
+ONE_MINUS_HALF_COT_SERIES = tuple(float(abs(b) / math.factorial(2 * n)) for n, b in enumerate(_bernoulli(36)[2::2], 1))
+
+
+def _series(coefficients, theta):
+    """sum_k coefficients[k] θ^(2k+2), by Horner's rule in θ^2.
+
+    >>> _series((1.0, 1.0), 2.0)
+    20.0
+    """
+    t = theta * theta
+    total = 0.0
+    for c in reversed(coefficients):
+        total = total * t + c
+    return total * t
+
+
+def one_minus_sinc(theta):
+    """B(θ) = 1 - sin θ/θ for θ > 0, to rounding (the coefficient of [u]^2 in J_l).
+
+    >>> f"{one_minus_sinc(1e-4):.15e}", one_minus_sinc(math.pi)  # θ^2/6 - θ^4/120 + ...
+    ('1.666666665833333e-09', 1.0)
+    """
+    return _series(ONE_MINUS_SINC_SERIES, theta) if theta < SERIES_BELOW else 1.0 - math.sin(theta) / theta
+
+
+def one_minus_half_cot(theta):
+    """C(θ) = 1 - (θ/2) cot(θ/2) for θ > 0, to rounding (the coefficient of [u]^2 in J_l^{-1});
+    it grows without bound as θ nears 2π, where J_l is singular.
+
+    >>> f"{one_minus_half_cot(1e-4):.15e}", round(one_minus_half_cot(math.pi), 15)  # θ^2/12 + θ^4/720 + ...
+    ('8.333333334722222e-10', 1.0)
+    """
+    if theta < SERIES_BELOW:
+        return _series(ONE_MINUS_HALF_COT_SERIES, theta)
+    half = theta / 2
+    return 1.0 - half * math.cos(half) / math.sin(half)
+
+
+def identity_plus(ux, uy, uz, a, b):
+    """I + a [u] + b [u]^2 for a unit vector u = (ux, uy, uz), with [u]^2 = u u^T - I (eq-skew-square).
+
+    >>> identity_plus(0.0, 0.0, 1.0, 1.0, 0.0) == (1.0, -1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+    True
+    """
+    bxy, bxz, byz = b * ux * uy, b * ux * uz, b * uy * uz
+    ax, ay, az = a * ux, a * uy, a * uz
+    return (1.0 - b * (uy * uy + uz * uz), bxy - az, bxz + ay,
+            bxy + az, 1.0 - b * (ux * ux + uz * uz), byz - ax,
+            bxz - ay, byz + ax, 1.0 - b * (ux * ux + uy * uy))
+
+
+def left_jacobian(x, y, z):
+    """J_l(φ) = I + (1 - cos θ)/θ^2 [φ] + (θ - sin θ)/θ^3 [φ]^2 for φ = (x, y, z), θ = |φ| (eq-left-jacobian).
+
+    Written with u = φ/θ as I + A [u] + B [u]^2, A = 2 sin^2(θ/2)/θ, B = 1 - sin θ/θ; J_l(0) = I.
+
+    >>> [round(j, 12) + 0.0 for j in left_jacobian(0.0, 0.0, math.pi)]
+    [0.0, -0.636619772368, 0.0, 0.636619772368, 0.0, 0.0, 0.0, 0.0, 1.0]
+    """
+    theta = math.hypot(x, y, z)
+    if theta == 0.0:
+        return IDENTITY
+    return identity_plus(x / theta, y / theta, z / theta, 2 * math.sin(theta / 2) ** 2 / theta, one_minus_sinc(theta))
+
+
+def right_jacobian(x, y, z):
+    """J_r(φ) = J_l(-φ) = J_l(φ)^T (eq-right-jacobian).
+
+    >>> right_jacobian(0.0, 0.0, 1.0) == tuple(left_jacobian(0.0, 0.0, 1.0)[i] for i in (0, 3, 6, 1, 4, 7, 2, 5, 8))
+    True
+    """
+    return left_jacobian(-x, -y, -z)
+
+
+def left_jacobian_inverse(x, y, z):
+    """J_l(φ)^{-1} = I - [φ]/2 + (1/θ^2 - (1 + cos θ)/(2θ sin θ)) [φ]^2 (eq-jacobian-inverse).
+
+    Written with u = φ/θ as I - (θ/2) [u] + C [u]^2, C = 1 - (θ/2) cot(θ/2); J_l(0)^{-1} = I.
+
+    >>> [round(j, 12) + 0.0 for j in left_jacobian_inverse(0.0, 0.0, math.pi)]
+    [0.0, 1.570796326795, 0.0, -1.570796326795, 0.0, 0.0, 0.0, 0.0, 1.0]
+    """
+    theta = math.hypot(x, y, z)
+    if theta == 0.0:
+        return IDENTITY
+    return identity_plus(x / theta, y / theta, z / theta, -theta / 2, one_minus_half_cot(theta))
+
+
+def right_jacobian_inverse(x, y, z):
+    """J_r(φ)^{-1} = J_l(-φ)^{-1} (eq-jacobian-inverse).
+
+    >>> right_jacobian_inverse(0.0, 0.0, 0.0) == IDENTITY
+    True
+    """
+    return left_jacobian_inverse(-x, -y, -z)
+
+
+# --- unit quaternions: q = (q_0, q_1, q_2, q_3) = (cos(θ/2), sin(θ/2) ω̂), scalar first ---------------
+
+def quaternion_from_rotation(R):
+    """The unit quaternion (q_0, q_1, q_2, q_3) of a rotation R, with q_0 >= 0 (eq-quaternion-entries).
+
+    The diagonal gives 4 q_i^2 (eq-quaternion-entries); the largest of the four is at least 1,
+    so its q_i >= 1/2 is accurate, and the other components come from the sums and differences
+    of the off-diagonal entries divided by 4 q_i. The result is normalised (R may be a rotation
+    only to within rounding) and given the sign with q_0 > 0, or, at q_0 = 0, with its first
+    nonzero component positive (scipy's canonical choice).
+
+    >>> [round(c, 12) + 0.0 for c in quaternion_from_rotation(rot(0.0, 0.0, 1.0, math.pi / 2))]
+    [0.707106781187, 0.0, 0.0, 0.707106781187]
+    """
+    r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
+    four_squares = (1 + r11 + r22 + r33, 1 + r11 - r22 - r33, 1 - r11 + r22 - r33, 1 - r11 - r22 + r33)
+    largest = max(four_squares)
+    if largest == four_squares[0]:
+        q0 = math.sqrt(largest) / 2
+        f = 1 / (4 * q0)
+        q = (q0, (r32 - r23) * f, (r13 - r31) * f, (r21 - r12) * f)
+    elif largest == four_squares[1]:
+        q1 = math.sqrt(largest) / 2
+        f = 1 / (4 * q1)
+        q = ((r32 - r23) * f, q1, (r12 + r21) * f, (r13 + r31) * f)
+    elif largest == four_squares[2]:
+        q2 = math.sqrt(largest) / 2
+        f = 1 / (4 * q2)
+        q = ((r13 - r31) * f, (r12 + r21) * f, q2, (r23 + r32) * f)
+    else:
+        q3 = math.sqrt(largest) / 2
+        f = 1 / (4 * q3)
+        q = ((r21 - r12) * f, (r13 + r31) * f, (r23 + r32) * f, q3)
+    first = next(c for c in q if c != 0.0)  # q_0, or at q_0 = 0 the first nonzero component
+    scale = math.copysign(1 / math.hypot(*q), first)
+    return tuple(c * scale for c in q)
+
+
+def quaternion_product(p0, p1, p2, p3, q0, q1, q2, q3):
+    """p ⊗ q = (p_0 q_0 - p⃗·q⃗, p_0 q⃗ + q_0 p⃗ + p⃗ × q⃗) (eq-quaternion-product).
+
+    >>> quaternion_product(0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)  # i j = k
+    (0.0, 0.0, 0.0, 1.0)
+    """
+    return (p0 * q0 - (p1 * q1 + p2 * q2 + p3 * q3),
+            p0 * q1 + q0 * p1 + (p2 * q3 - p3 * q2),
+            p0 * q2 + q0 * p2 + (p3 * q1 - p1 * q3),
+            p0 * q3 + q0 * p3 + (p1 * q2 - p2 * q1))
+
+
+def quaternion_conjugate(q0, q1, q2, q3):
+    """q* = (q_0, -q⃗), the inverse of a unit quaternion: the rotation R^T (eq-quaternion-product).
+
+    >>> quaternion_conjugate(1.0, 2.0, 3.0, 4.0)
+    (1.0, -2.0, -3.0, -4.0)
+    """
+    return q0, -q1, -q2, -q3
+
+
+# --- Euler angles ZYX: R = Rot(z, α) Rot(y, β) Rot(x, γ) (eq-euler-zyx) ---------------------------
+
+def rotation_from_euler_zyx(alpha, beta, gamma):
+    """R = Rot(ẑ, α) Rot(ŷ, β) Rot(x̂, γ), entry by entry (eq-euler-zyx).
+
+    >>> [round(r, 12) + 0.0 for r in rotation_from_euler_zyx(math.pi / 2, 0.0, 0.0)]
+    [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+    """
+    ca, sa, cb, sb, cg, sg = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta), math.cos(gamma), math.sin(gamma)
+    return (ca * cb, ca * sb * sg - sa * cg, ca * sb * cg + sa * sg,
+            sa * cb, sa * sb * sg + ca * cg, sa * sb * cg - ca * sg,
+            -sb, cb * sg, cb * cg)
+
+
+def euler_zyx_from_rotation(R):
+    """(α, β, γ) with R = Rot(ẑ, α) Rot(ŷ, β) Rot(x̂, γ), β in [-π/2, π/2] (eq-euler-from-rotation, eq-euler-gamma).
+
+    α = atan2(r21, r11) and β = atan2(-r31, sqrt(r11^2 + r21^2)); γ is read from Rot(ẑ, α)^T R,
+    whose entries are of order 1 even at gimbal lock, so that (α, β, γ) always rebuilds R. At
+    gimbal lock (r11 = r21 = 0, β = ±π/2) only α ∓ γ is determined; then α = 0.
+
+    >>> [round(a, 12) + 0.0 for a in euler_zyx_from_rotation(rotation_from_euler_zyx(0.1, 0.2, 0.3))]
+    [0.1, 0.2, 0.3]
+    """
+    r11, r12, r13, r21, r22, r23, r31, _, _ = R
+    alpha = math.atan2(r21, r11) if (r11 != 0.0 or r21 != 0.0) else 0.0
+    beta = math.atan2(-r31, math.hypot(r11, r21))
+    sa, ca = math.sin(alpha), math.cos(alpha)
+    gamma = math.atan2(r13 * sa - r23 * ca, r22 * ca - r12 * sa)
+    return alpha, beta, gamma
+
+
+def euler_zyx_rate_map(alpha, beta, gamma, frame):
+    """E_s (frame "s") or E_b (frame "b"), with ω_s = E_s (α̇, β̇, γ̇) and ω_b = E_b (α̇, β̇, γ̇) (eq-euler-rates-s, eq-euler-rates-b).
+
+    The columns of E_s are ẑ, the y-axis after Rot(ẑ, α) and the x-axis after Rot(ẑ, α) Rot(ŷ, β).
+
+    >>> euler_zyx_rate_map(0.0, 0.0, 0.0, "s")
+    (0.0, -0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, -0.0)
+    """
+    ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
+    if frame == "s":
+        return (0.0, -sa, ca * cb,
+                0.0, ca, sa * cb,
+                1.0, 0.0, -sb)
+    cg, sg = math.cos(gamma), math.sin(gamma)
+    return (-sb, 0.0, 1.0,
+            cb * sg, cg, 0.0,
+            cb * cg, -sg, 0.0)

@@ -24,11 +24,11 @@ def _not_real(x, name, expected):
     return ValueError(f"{name} must be {expected} of real numbers; got {_short(x)}")
 
 
-def as_vectors(x, name="w"):
-    """``x`` as a float array of shape (..., 3), or a ValueError saying what is wrong with its shape.
+def as_vectors(x, name="w", n=3):
+    """``x`` as a float array of shape (..., n), or a ValueError saying what is wrong with its shape.
 
-    Finiteness is checked afterwards: :func:`components` for one vector, :func:`require_finite`
-    for a batch.
+    Finiteness is checked afterwards: :func:`components` (or :func:`finite_floats`) for one
+    vector, :func:`require_finite` for a batch. Quaternions are vectors with ``n=4``.
 
     >>> as_vectors([1, 2, 3]).shape
     (3,)
@@ -36,13 +36,17 @@ def as_vectors(x, name="w"):
     Traceback (most recent call last):
     ...
     ValueError: w must have shape (..., 3); got shape (2,)
+    >>> as_vectors([1, 0, 0], "q", n=4)
+    Traceback (most recent call last):
+    ...
+    ValueError: q must have shape (..., 4); got shape (3,)
     """
     try:
         arr = np.asarray(x, dtype=float)
     except (TypeError, ValueError) as exc:
-        raise _not_real(x, name, "an array of shape (..., 3)") from exc
-    if arr.ndim == 0 or arr.shape[-1] != 3:
-        raise ValueError(f"{name} must have shape (..., 3); got shape {arr.shape}")
+        raise _not_real(x, name, f"an array of shape (..., {n})") from exc
+    if arr.ndim == 0 or arr.shape[-1] != n:
+        raise ValueError(f"{name} must have shape (..., {n}); got shape {arr.shape}")
     return arr
 
 
@@ -106,6 +110,22 @@ def components(w, name="w"):
     if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
         raise not_finite(name)
     return x, y, z
+
+
+def finite_floats(v, name):
+    """The entries of one small float array (a quaternion, three angles) as finite Python floats.
+
+    >>> finite_floats(np.array([1.0, 0.0, 0.0, 0.0]), "q")
+    (1.0, 0.0, 0.0, 0.0)
+    >>> finite_floats(np.array([1.0, np.nan]), "q")
+    Traceback (most recent call last):
+    ...
+    ValueError: q must be finite; got a NaN or infinite entry
+    """
+    values = tuple(v.tolist())
+    if not all(map(math.isfinite, values)):
+        raise not_finite(name)
+    return values
 
 
 def entries(R):

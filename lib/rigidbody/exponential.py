@@ -115,19 +115,20 @@ def rot(axis, theta):
     return exp3(w)
 
 
-def _as_angles(theta):
-    """``theta`` as a Python float (one angle) or a float array, finite, or a ValueError."""
+def _as_angles(theta, name="theta", what="angle"):
+    """``theta`` as a Python float (one number) or a float array, finite, or a ValueError naming ``name``
+    (a NaN or infinite ``what``)."""
     if isinstance(theta, (int, float)):  # one number (np.float64 is a float): the common call
         theta = float(theta)
         if not math.isfinite(theta):
-            raise ValueError("theta must be finite; got a NaN or infinite angle")
+            raise ValueError(f"{name} must be finite; got a NaN or infinite {what}")
         return theta
     try:
         angles = np.asarray(theta, dtype=float)
     except (TypeError, ValueError) as exc:
-        raise ValueError(f"theta must be a real number or an array of them; got {theta!r}") from exc
+        raise ValueError(f"{name} must be a real number or an array of them; got {theta!r}") from exc
     if not np.all(np.isfinite(angles)):
-        raise ValueError("theta must be finite; got a NaN or infinite angle")
+        raise ValueError(f"{name} must be finite; got a NaN or infinite {what}")
     return float(angles) if angles.ndim == 0 else angles
 
 
