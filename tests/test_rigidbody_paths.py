@@ -64,6 +64,18 @@ def vector_paths_agree(function):
     return agree
 
 
+def jacobian_inverse_paths_agree(function):
+    """As vector_paths_agree, with the scale times θ / (2 |sin(θ/2)|): near 2π the coefficient
+    C = 1 - (θ/2) cot(θ/2) has a derivative of order θ / sin²(θ/2), so one unit in the last place
+    of θ (the paths compute |φ| in different orders) moves the result by that factor."""
+    def agree(phi):
+        one, batch = function(phi), function(np.asarray(phi)[None])[0]
+        theta = math.hypot(*phi)
+        condition = theta / (2 * abs(math.sin(theta / 2))) if theta > 0 else 1.0
+        return agree_within_scale(one, batch, max(1.0, np.abs(batch).max()) * condition)
+    return agree
+
+
 def rotation_paths_agree(R, tol=1e-9):
     return rb.is_rotation(R, tol) == rb.is_rotation(R[None], tol)[0]
 
@@ -96,6 +108,20 @@ PATHS = {
     "log3": (log3_paths_agree, [(R,) for R in HARD_R]),
     "spatial_angular_velocity": (vector_paths_agree(rb.spatial_angular_velocity), TANGENT_CASES),
     "body_angular_velocity": (vector_paths_agree(rb.body_angular_velocity), TANGENT_CASES),
+    "left_jacobian": (vector_paths_agree(rb.left_jacobian), [(w,) for w in HARD] + [(w,) for w in 1.9 * HARD]),
+    "right_jacobian": (vector_paths_agree(rb.right_jacobian), [(w,) for w in HARD] + [(w,) for w in 1.9 * HARD]),
+    "left_jacobian_inverse": (jacobian_inverse_paths_agree(rb.left_jacobian_inverse), [(w,) for w in HARD] + [(w,) for w in 1.9 * HARD]),
+    "right_jacobian_inverse": (jacobian_inverse_paths_agree(rb.right_jacobian_inverse), [(w,) for w in HARD] + [(w,) for w in 1.9 * HARD]),
+    "rotation_distance": (vector_paths_agree(rb.rotation_distance), list(zip(HARD_R, HARD_R[::-1], strict=True))),
+    "slerp": (vector_paths_agree(rb.slerp), [(R1, R2, s) for R1, R2 in zip(HARD_R, HARD_R[::-1], strict=True) for s in (0.0, 0.5, 1.0)]),
+    "quaternion_from_rotation": (vector_paths_agree(rb.quaternion_from_rotation), [(R,) for R in HARD_R]),
+    "rotation_from_quaternion": (vector_paths_agree(rb.rotation_from_quaternion), [(rb.quaternion_from_rotation(R),) for R in HARD_R]),
+    "quaternion_product": (vector_paths_agree(rb.quaternion_product),
+                           [(rb.quaternion_from_rotation(R1), rb.quaternion_from_rotation(R2)) for R1, R2 in zip(HARD_R, HARD_R[::-1], strict=True)]),
+    "quaternion_conjugate": (vector_paths_agree(rb.quaternion_conjugate), [(rb.quaternion_from_rotation(R),) for R in HARD_R]),
+    "rotation_from_euler_zyx": (vector_paths_agree(rb.rotation_from_euler_zyx), [(angles,) for angles in HARD]),
+    "euler_zyx_from_rotation": (vector_paths_agree(rb.euler_zyx_from_rotation), [(R,) for R in HARD_R]),
+    "euler_zyx_rate_map": (vector_paths_agree(rb.euler_zyx_rate_map), [(angles,) for angles in HARD]),
 }
 
 

@@ -12,8 +12,9 @@ import pytest
 import pytransform3d.rotations as pr
 import spatialmath.base as smb
 import transforms3d.axangles as t3d
-from scipy.spatial.transform import Rotation
+from scipy.spatial.transform import Rotation, Slerp
 
+import rigidbody as rb
 from rigidbody import exp3, log3, vee
 from rigidbody_reference import exactly_rounded_rotations, hard_rotation_vectors, random_rotation_vectors, rotation_vector_distance
 
@@ -174,3 +175,80 @@ def test_transforms3d_log_loses_small_rotations_about_an_axis_near_a_coordinate_
         theta = np.linalg.norm(v)
         assert np.abs(t3d_log(r) - v).max() > 0.9 * theta
         assert np.abs(log3(r) - v).max() < 2e-16 * theta
+
+
+# --- the functions of chapter 6: Jacobians, distance, slerp, quaternions, ZYX Euler angles ----------
+
+ANGLES_BELOW_2PI = np.concatenate([RANDOM[:2000], 1.9 * RANDOM[2000:3000], HARD])  # |phi| up to 1.9 pi
+
+
+def test_left_jacobian_agrees_with_pytransform3d():
+    J = rb.left_jacobian(ANGLES_BELOW_2PI)
+    reference = np.array([pr.left_jacobian_SO3(w) for w in ANGLES_BELOW_2PI])
+    assert np.abs(J - reference).max() < 1e-13  # pytransform3d's closed form loses digits for small |phi|
+
+
+def test_left_jacobian_inverse_agrees_with_pytransform3d():
+    inverse = rb.left_jacobian_inverse(ANGLES_BELOW_2PI)
+    reference = np.array([pr.left_jacobian_SO3_inv(w) for w in ANGLES_BELOW_2PI])
+    scale = np.maximum(1.0, np.abs(reference).max(axis=(1, 2)))  # entries grow like 1/sin(θ/2)
+    assert (np.abs(inverse - reference).max(axis=(1, 2)) / scale).max() < 1e-12
+
+
+def test_the_jacobians_are_inverse_and_transposed():
+    J, inverse = rb.left_jacobian(ANGLES_BELOW_2PI), rb.left_jacobian_inverse(ANGLES_BELOW_2PI)
+    assert np.abs(J @ inverse - np.eye(3)).max() < 1e-12
+    assert np.array_equal(rb.right_jacobian(ANGLES_BELOW_2PI), np.swapaxes(J, 1, 2))
+    assert np.array_equal(rb.right_jacobian_inverse(ANGLES_BELOW_2PI), np.swapaxes(inverse, 1, 2))
+
+
+def test_the_left_jacobian_is_the_derivative_of_the_exponential():
+    # [omega_s] = Rdot R^T for R(t) = exp3(phi + t phidot), by central differences
+    phi, phidot, h = RANDOM[:200], random_rotation_vectors(200, seed=13), 1e-6
+    Rdot = (exp3(phi + h * phidot) - exp3(phi - h * phidot)) / (2 * h)
+    omega_s = vee(Rdot @ np.swapaxes(exp3(phi), 1, 2), tol=1e-7)
+    assert np.abs(omega_s - np.einsum("nij,nj->ni", rb.left_jacobian(phi), phidot)).max() < 1e-8
+
+
+def test_rotation_distance_and_slerp_agree_with_scipy():
+    R1, R2 = Rotation.random(500, rng=14), Rotation.random(500, rng=15)
+    assert np.abs(rb.rotation_distance(R1.as_matrix(), R2.as_matrix()) - (R1.inv() * R2).magnitude()).max() < 1e-14
+    for s in (0.0, 0.3, 1.0):
+        reference = np.array([Slerp([0, 1], Rotation.concatenate([a, b]))(s).as_matrix() for a, b in zip(R1, R2, strict=True)])
+        assert np.abs(rb.slerp(R1.as_matrix(), R2.as_matrix(), s) - reference).max() < 1e-13
+
+
+def test_quaternions_agree_with_scipy():
+    R = Rotation.random(2000, rng=16)
+    q = rb.quaternion_from_rotation(R.as_matrix())
+    reference = R.as_quat(canonical=True, scalar_first=True)
+    assert np.abs(q - reference).max() < 1e-15 * 4
+    assert np.abs(rb.rotation_from_quaternion(reference) - R.as_matrix()).max() < 4e-16 * 4
+    p = Rotation.random(2000, rng=17)
+    product = rb.quaternion_product(p.as_quat(scalar_first=True), reference)
+    assert np.abs(rb.rotation_from_quaternion(product) - (p * R).as_matrix()).max() < 1e-15 * 4
+    assert np.abs(rb.rotation_from_quaternion(rb.quaternion_conjugate(reference)) - R.inv().as_matrix()).max() < 1e-15 * 4
+
+
+def test_the_quaternion_of_a_half_turn_and_its_double_cover():
+    half_turns = exp3(np.pi * np.array([[1.0, 0, 0], [0, -1.0, 0], [0.6, 0, -0.8]]))
+    q = rb.quaternion_from_rotation(half_turns)
+    assert np.abs(q - Rotation.from_matrix(half_turns).as_quat(canonical=True, scalar_first=True)).max() < 1e-15
+    assert np.abs(rb.rotation_from_quaternion(-q) - half_turns).max() < 1e-15
+
+
+def test_zyx_euler_angles_agree_with_scipy():
+    R = Rotation.random(2000, rng=18)
+    angles = R.as_euler("ZYX")
+    assert np.abs(rb.euler_zyx_from_rotation(R.as_matrix()) - angles).max() < 1e-12
+    assert np.abs(rb.rotation_from_euler_zyx(angles) - R.as_matrix()).max() < 4e-15
+
+
+def test_zyx_rate_maps_give_the_angular_velocity():
+    # omega_s from Rdot R^T, by central differences along angles + t rates, against E_s rates (and E_b)
+    angles, rates, h = np.random.default_rng(19).uniform(-1.5, 1.5, (200, 3)), np.random.default_rng(20).normal(size=(200, 3)), 1e-6
+    R = rb.rotation_from_euler_zyx(angles)
+    Rdot = (rb.rotation_from_euler_zyx(angles + h * rates) - rb.rotation_from_euler_zyx(angles - h * rates)) / (2 * h)
+    omega_s, omega_b = vee(Rdot @ np.swapaxes(R, 1, 2), tol=1e-7), vee(np.swapaxes(R, 1, 2) @ Rdot, tol=1e-7)
+    assert np.abs(omega_s - np.einsum("nij,nj->ni", rb.euler_zyx_rate_map(angles), rates)).max() < 1e-8
+    assert np.abs(omega_b - np.einsum("nij,nj->ni", rb.euler_zyx_rate_map(angles, frame="b"), rates)).max() < 1e-8
