@@ -12,6 +12,7 @@ parts:
       - file: chapters/02-angular-velocity
       - file: chapters/03-matrix-exponential
       - file: chapters/04-exponential-coordinates
+      - file: chapters/06-composition-small-angles
       - file: chapters/07-summary
   - caption: Back matter
     chapters:
