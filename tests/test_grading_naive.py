@@ -44,6 +44,22 @@ def expm_series(A, n_terms):
     return total
 """
 
+EXP_LOG = """
+def exp3(w):
+    theta = np.linalg.norm(w)
+    if theta == 0:
+        return np.eye(3)
+    x, y, z = np.asarray(w) / theta
+    W = np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+    return np.eye(3) + np.sin(theta) * W + (1 - np.cos(theta)) * W @ W
+
+
+def log3(R):
+    v = 0.5 * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    s, c = np.linalg.norm(v), 0.5 * (np.trace(R) - 1)
+    return np.arctan2(s, c) * v / s if s > 0 else np.zeros(3)
+"""
+
 #: (exercise, question, what the student wrote, the case that catches it, the mistake named there or None)
 NAIVE = [
     ("ex04-exponential-coordinates", "q3", NAIVE_LOG3, "a product near a half turn, pi - 1e-10", None),
@@ -125,6 +141,55 @@ def frame_from_points(p, q, r):
     z = z / np.linalg.norm(z)
     return np.array([x, np.cross(z, x), z])
 """, "a general frame, r not perpendicular", "the transpose of the answer"),
+    ("ex06-composition-small-angles", "q1", """
+def left_jacobian(phi):
+    theta = np.linalg.norm(phi)
+    x, y, z = phi
+    W = np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+    return np.eye(3) + (1 - np.cos(theta)) / theta**2 * W + (theta - np.sin(theta)) / theta**3 * W @ W
+""", "a tiny phi, |phi| = 3e-9", None),
+    ("ex06-composition-small-angles", "q2", """
+def left_jacobian_inverse(phi):
+    theta = np.linalg.norm(phi)
+    x, y, z = phi
+    W = np.array([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+    c = 1 / theta**2 - (1 + np.cos(theta)) / (2 * theta * np.sin(theta))
+    return np.eye(3) - 0.5 * W + c * W @ W
+""", "|phi| = 2 pi: J_l is singular", None),
+    ("ex06-composition-small-angles", "q3", "def rotation_distance(R1, R2):\n    return np.arccos(np.clip((np.trace(R1.T @ R2) - 1) / 2, -1, 1))",
+     "R and R Rot(a, 1e-9)", None),
+    ("ex06-composition-small-angles", "q3", "def rotation_distance(R1, R2):\n    return np.arccos(np.clip((np.trace(R1.T @ R2) - 1) / 2, -1, 1))",
+     "I and a product near a half turn, pi - 1e-10", None),
+    ("ex06-composition-small-angles", "q3", "def rotation_distance(R1, R2):\n    return np.linalg.norm(R2 - R1)",
+     "I and Rot(z, 2.5)", "the Frobenius norm of R_2 - R_1"),
+    ("ex06-composition-small-angles", "q4", EXP_LOG + """
+def slerp(R1, R2, s):
+    w = log3(R2 @ R1.T)
+    return np.array([R1 @ exp3(f * w) for f in s])
+""", "general R_1 to R_2 at s = 0.25, 0.75", "the difference R_2 R_1^T (written in {s}) applied on the right"),
+    ("ex06-composition-small-angles", "q4", """
+def slerp(R1, R2, s):
+    out = []
+    for f in s:
+        U, _, Vt = np.linalg.svd((1 - f) * R1 + f * R2)
+        out.append(U @ Vt)
+    return np.array(out)
+""", "general R_1 to R_2 at s = 0.25, 0.75", None),
+    ("ex06-composition-small-angles", "q6", """
+def quaternion_from_rotation(R):
+    q0 = 0.5 * np.sqrt(1 + np.trace(R))
+    return np.array([q0, R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / np.array([1, 4 * q0, 4 * q0, 4 * q0])
+""", "the half turn about x", None),
+    ("ex06-composition-small-angles", "q6", """
+def quaternion_from_rotation(R):
+    q0 = 0.5 * np.sqrt(1 + np.trace(R))
+    return np.array([q0, R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / np.array([1, 4 * q0, 4 * q0, 4 * q0])
+""", "a product near a half turn, pi - 1e-10", None),
+    ("ex06-composition-small-angles", "q6", """
+def quaternion_from_rotation(R):
+    q0 = 0.5 * np.sqrt(1 + np.trace(R))
+    return np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1], 4 * q0 * q0]) / (4 * q0)
+""", "Rot(z, 90 deg)", "the scalar part last"),
 ]
 
 

@@ -136,6 +136,22 @@ class ExponentialCoordinates(Comparator):
 
 
 @dataclass(frozen=True)
+class UnitQuaternion(Comparator):
+    """A unit quaternion (scalar first) compared entrywise, -q accepted too: q and -q are the same
+    rotation (the double cover), so either is right.
+
+    >>> UnitQuaternion()([0.0, -1.0, 0.0, 0.0], np.array([0.0, 1.0, 0.0, 0.0])).ok
+    True
+    """
+
+    atol: float = 1e-9
+    mistakes: tuple = ()
+
+    def matches(self, arr, expected, atol):
+        return bool(np.all(np.abs(arr - expected) <= atol) or np.all(np.abs(arr + expected) <= atol)), " (or its negative)"
+
+
+@dataclass(frozen=True)
 class Choice:
     """A conceptual question's letter: case k compares letter k of the answer (a string such as "bda")."""
 
