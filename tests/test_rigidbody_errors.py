@@ -5,6 +5,7 @@ import re
 import numpy as np
 import pytest
 
+import rigidbody as rb
 from rigidbody import (
     axis_angle,
     body_angular_velocity,
@@ -195,3 +196,63 @@ def test_rotation_tests_refuse_entries_whose_products_overflow():
         with pytest.raises(ValueError, match="is not a rotation matrix"):
             spatial_angular_velocity(item, np.zeros((3, 3)))
         assert not np.any(is_rotation(item))
+
+
+# --- the functions of chapter 6 -------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("function", [rb.left_jacobian, rb.right_jacobian, rb.left_jacobian_inverse, rb.right_jacobian_inverse,
+                                      rb.rotation_from_euler_zyx, rb.euler_zyx_rate_map])
+@pytest.mark.parametrize(
+    "bad, message",
+    [
+        ([1.0, 2.0], r"must have shape \(\.\.\., 3\); got shape \(2,\)"),
+        ([1.0, np.nan, 0.0], "must be finite; got a NaN or infinite entry"),
+        (np.array([[0.0, 0, 1], [np.inf, 0, 0]]), "must be finite; got a NaN or infinite entry"),
+        ("abc", r"must be an array of shape \(\.\.\., 3\) of real numbers"),
+    ],
+)
+def test_bad_vectors_of_chapter_6(function, bad, message):
+    with pytest.raises(ValueError, match=message):
+        function(bad)
+
+
+@pytest.mark.parametrize("function", [rb.quaternion_from_rotation, rb.euler_zyx_from_rotation,
+                                      lambda R: rb.rotation_distance(R, E), lambda R: rb.slerp(E, R, 0.5)])
+@pytest.mark.parametrize(
+    "bad, message",
+    [
+        (np.zeros(3), r"must have shape \(\.\.\., 3, 3\); got shape \(3,\)"),
+        (REFLECTION, "not a rotation"),
+        (2 * E, "not a rotation"),
+        (np.full((3, 3), np.nan), "must be finite"),
+    ],
+)
+def test_bad_rotations_of_chapter_6(function, bad, message):
+    with pytest.raises(ValueError, match=message):
+        function(bad)
+
+
+def test_a_quaternion_must_have_unit_length_and_four_entries():
+    with pytest.raises(ValueError, match=r"q is not a unit quaternion: its length is 1.41421; expected 1 within 1e-06"):
+        rb.rotation_from_quaternion([1.0, 1.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match=r"q is not a unit quaternion: its length is 0;"):
+        rb.rotation_from_quaternion([0.0, 0.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match=r"q\[1\] is not a unit quaternion: its length is 2;"):
+        rb.rotation_from_quaternion([[1.0, 0.0, 0.0, 0.0], [2.0, 0.0, 0.0, 0.0]])
+    with pytest.raises(ValueError, match="shape"):
+        rb.rotation_from_quaternion([1.0, 0.0, 0.0])
+    with pytest.raises(ValueError, match="finite"):
+        rb.quaternion_product([np.nan, 0, 0, 0], [1.0, 0, 0, 0])
+
+
+def test_the_rate_map_names_its_frames():
+    with pytest.raises(ValueError, match=r'frame must be "s" \(the fixed frame\) or "b" \(the body frame\); got \'x\''):
+        rb.euler_zyx_rate_map([0.0, 0.0, 0.0], frame="x")
+
+
+def test_slerp_says_when_s_does_not_fit_the_batch():
+    with pytest.raises(ValueError, match="does not broadcast"):
+        rb.slerp(np.stack([E, E]), np.stack([E, E]), [0.1, 0.2, 0.3])
+    with pytest.raises(ValueError, match="same batch shape"):
+        rb.rotation_distance(np.stack([E, E]), np.stack([E, E, E]))
