@@ -6,7 +6,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 
-from rigidbody import exp3, log3
+from rigidbody import exp3, left_jacobian, left_jacobian_inverse, log3
 from rigidbody_reference import (
     DIGITS,
     exp_errors,
@@ -61,3 +61,34 @@ def test_exp3_is_accurate_to_the_bound(name, path):
 @pytest.mark.parametrize("name", ["hard", "random"])
 def test_log3_is_accurate_to_the_bound(name, path):
     assert log_errors(PATHS[path](log3), CASES[name]).max() < BOUND
+
+
+# --- the Jacobians of the exponential (chapter 6) ------------------------------------------------
+
+def mp_left_jacobian(phi, inverse=False):
+    """J_l(phi) (or its inverse) to 50 digits from the closed forms, phi exact in mpmath."""
+    with mp.workdps(DIGITS):
+        x, y, z = (mp.mpf(float(c)) for c in phi)
+        theta = mp.sqrt(x * x + y * y + z * z)
+        W = mp.matrix([[0, -z, y], [z, 0, -x], [-y, x, 0]])
+        if inverse:
+            a, b = mp.mpf(-1) / 2, 1 / theta**2 - (1 + mp.cos(theta)) / (2 * theta * mp.sin(theta))
+        else:
+            a, b = (1 - mp.cos(theta)) / theta**2, (theta - mp.sin(theta)) / theta**3
+        return mp.eye(3) + a * W + b * W * W
+
+
+#: |phi| from 1e-8 to 2 pi - 0.1 along random axes, where the series and the closed forms meet (near 2) included
+JACOBIAN_CASES = random_rotation_vectors(60, seed=17) / np.pi * np.concatenate(
+    [np.logspace(-8, 0, 20), np.linspace(1.5, 2.5, 20), np.linspace(2.6, 2 * np.pi - 0.1, 20)])[:, None]
+
+
+@pytest.mark.parametrize("inverse", [False, True], ids=["J_l", "J_l^-1"])
+def test_the_left_jacobian_and_its_inverse_are_accurate(inverse):
+    function = left_jacobian_inverse if inverse else left_jacobian
+    batch = function(JACOBIAN_CASES)
+    for phi, J_batch in zip(JACOBIAN_CASES, batch, strict=True):
+        reference = np.array(mp_left_jacobian(phi, inverse).tolist(), dtype=float)
+        scale = np.abs(reference).max()  # the entries of J_l^-1 grow like 1/sin(θ/2) near 2 pi
+        for J in (function(phi), J_batch):
+            assert np.abs(J - reference).max() <= 4 * np.finfo(float).eps * scale, (phi, np.abs(J - reference).max() / scale)
