@@ -32,8 +32,8 @@ Adding a function (say, the left Jacobian of a later chapter):
 from .angular_velocity import body_angular_velocity, spatial_angular_velocity
 from .euler import euler_zyx_from_rotation, euler_zyx_rate_map, rotation_from_euler_zyx
 from .exponential import axis_angle, exp3, expm_series, rot
-from .integration import euler_step, exp_step, integrate, orthonormalize, rk4_step
 from .geodesic import rotation_distance, slerp
+from .integration import euler_step, exp_step, integrate, orthonormalize, rk4_step
 from .jacobians import left_jacobian, left_jacobian_inverse, right_jacobian, right_jacobian_inverse
 from .logarithm import log3
 from .quaternion import quaternion_conjugate, quaternion_from_rotation, quaternion_product, rotation_from_quaternion
@@ -55,12 +55,12 @@ __all__ = [
     "left_jacobian_inverse",
     "log3",
     "orthonormalize",
-    "rk4_step",
     "quaternion_conjugate",
     "quaternion_from_rotation",
     "quaternion_product",
     "right_jacobian",
     "right_jacobian_inverse",
+    "rk4_step",
     "rot",
     "rotation_distance",
     "rotation_from_euler_zyx",
