@@ -28,6 +28,9 @@ CASES = [
     (r"[x]\,y", {"x": x, "y": y}, x.cross(y)),
     (r"x \times y", {"x": x, "y": y}, x.cross(y)),
     (r"x \cdot y", {"x": x, "y": y}, x.dot(y)),
+    (r"p \otimes q", {"p": sp.Matrix([1, 2, 3, 4]), "q": sp.Matrix([5, 6, 7, 8])},
+     sp.Matrix((sp.Quaternion(1, 2, 3, 4) * sp.Quaternion(5, 6, 7, 8)).args)),  # SymPy's Hamilton product
+    (r"q \otimes q^*", {"q": sp.Matrix([1, 2, 3, 4])}, sp.Matrix([30, 0, 0, 0])),  # q q* = |q|^2
     (r"2 \times x", {"x": x}, 2 * x),
     (r"R^{\mathsf T}", {"R": R}, R.T),
     (r"R^{-1}", {"R": sp.diag(2, 4, 5)}, sp.diag(sp.Rational(1, 2), sp.Rational(1, 4), sp.Rational(1, 5))),

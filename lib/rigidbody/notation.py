@@ -81,6 +81,10 @@ TABLE = (
     Entry(r"[x]", "the skew-symmetric matrix of a 3-vector, [x] y = x × y (eq-skew)", "rigidbody.sym.skew(x)"),
     Entry(r"a \times b", "the cross product of 3-vectors; a product if either is a number", "a.cross(b)"),
     Entry(r"a \cdot b", "the dot product of vectors; a product if either is a number", "a.dot(b)"),
+    Entry(r"q^*", "the conjugate of a quaternion (q_0, -q_1, -q_2, -q_3); of a number, its complex conjugate",
+          "rigidbody.notation.conjugate(q)"),
+    Entry(r"q \otimes q'", "the product of quaternions, 4-vectors scalar first (eq-quaternion-product)",
+          "rigidbody.notation.hamilton_product(q, q')"),
     Entry(r"ab, 2\sin\theta\,[\hat\omega]", "side by side: the product (matrix product, in order)", "a * b"),
     Entry(r"\frac{a}{b}, \tfrac{a}{b}", "a divided by the number b", "a / b"),
     Entry(r"n!", "the factorial", "sympy.factorial(n)"),
@@ -232,7 +236,21 @@ def _multiply(a, b):
     return a * b
 
 
+def hamilton_product(p, q):
+    """The quaternion product p ⊗ q of two 4-vectors, scalar part first (eq-quaternion-product).
+
+    >>> hamilton_product(sp.Matrix([0, 1, 0, 0]), sp.Matrix([0, 0, 1, 0])).T  # i j = k
+    Matrix([[0, 0, 0, 1]])
+    """
+    p0, p_vec, q0, q_vec = p[0], p[1:, :], q[0], q[1:, :]
+    return sp.Matrix([p0 * q0 - p_vec.dot(q_vec)]).col_join(p0 * q_vec + q0 * p_vec + p_vec.cross(q_vec))
+
+
 def _cross_or_dot(op, a, b):
+    if op == r"\otimes":
+        if not (_is_matrix(a) and _is_matrix(b) and a.shape == b.shape == (4, 1)):
+            raise NotationError(f"\\otimes of {_shape(a)} and {_shape(b)}: the quaternion product needs two 4-vectors")
+        return hamilton_product(a, b)
     if not (_is_matrix(a) and _is_matrix(b)):
         return _multiply(a, b)
     if op == r"\times":
@@ -629,7 +647,29 @@ def _transpose_marks(body):
     return None
 
 
+def conjugate(q):
+    """The conjugate (q_0, -q_1, -q_2, -q_3) of a quaternion, a 4-vector scalar first; of a number, its complex conjugate.
+
+    >>> conjugate(sp.Matrix([1, 2, 3, 4])).T
+    Matrix([[1, -2, -3, -4]])
+    """
+    if not _is_matrix(q):
+        return sp.conjugate(q)
+    if q.shape != (4, 1):
+        raise NotationError(f"the conjugate ^* of {_shape(q)}: a quaternion is a 4-vector")
+    return q[:1, :].col_join(-q[1:, :])
+
+
+def _is_conjugate_mark(body):
+    """True for the script of ^*."""
+    parts = body.terms[0][1].parts if len(body.terms) == 1 and body.terms[0][0] == "+" else ()
+    return (len(parts) == 1 and isinstance(parts[0], Factor) and isinstance(parts[0].atom, Word)
+            and parts[0].atom.kind == "conjugate")
+
+
 def _power(value, body, rd):
+    if _is_conjugate_mark(body):
+        return conjugate(value)
     marks = _transpose_marks(body)
     if marks:
         if not _is_matrix(value):

@@ -58,6 +58,7 @@ script: LBRACE sum RBRACE      -> script_group
       | INFTY                  -> script_token
       | PERP                   -> script_token
       | DOTS                   -> script_token
+      | STAR                   -> script_token
 ?atom: NUMBER                  -> number
     | INFTY                    -> infinity
     | DOTS                     -> dots
@@ -96,7 +97,7 @@ DOTS: /\\(cdots|dots|ldots){_WORD_END}/
 TRANSPOSE: /\\mathsf\s*(\{{\s*T\s*\}}|T{_WORD_END})|\\(top|intercal){_WORD_END}/
 INFTY: /\\infty{_WORD_END}/
 PERP: /\\perp{_WORD_END}/
-TIMES: /\\times{_WORD_END}/
+TIMES: /\\o?times{_WORD_END}/
 CDOT: /\\cdot{_WORD_END}/
 REL: "=" | "<" | ">" | /\\(leq|le|geq|ge|neq|ne|approx){_WORD_END}/
 IN: /\\in{_WORD_END}/
@@ -124,6 +125,7 @@ RBRACE: "}}"
 CARET: "^"
 UNDERSCORE: "_"
 BANG: "!"
+STAR: "*"
 PRIME: "'"
 COMMA: ","
 PERIOD: "."
@@ -590,7 +592,7 @@ class _ToNodes(Transformer):
             return Num(start, end, Fraction(tok.value), tok.value)
         if tok.type in ("LETTER", "GREEK", "PERP"):
             return Name(start, end, tok.value)
-        kind = {"TRANSPOSE": "transpose", "INFTY": "infinity", "DOTS": "dots"}[tok.type]
+        kind = {"TRANSPOSE": "transpose", "INFTY": "infinity", "DOTS": "dots", "STAR": "conjugate"}[tok.type]
         return Word(start, end, kind, tok.value.lstrip("\\"))
 
     def number(self, meta, children):
