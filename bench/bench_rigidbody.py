@@ -21,6 +21,8 @@ import pytransform3d.batch_rotations as pb
 import pytransform3d.rotations as pr
 import spatialmath.base as smb
 import transforms3d.axangles as t3d
+import transforms3d.euler as t3e
+import transforms3d.quaternions as t3q
 from scipy.spatial.transform import Rotation
 
 import rigidbody as rb
@@ -113,6 +115,60 @@ def one_item_rows():
     ]
 
 
+def new_chapter_rows():
+    """The one-item calls of chapters 5 and 6 (integration, Jacobians, distance, slerp, quaternions,
+    ZYX angles), each peer called the cheapest way its API allows from the same inputs."""
+    rng = np.random.default_rng(56)
+    w, w2 = Rotation.random(2, rng=rng).as_rotvec()
+    R, R2 = rb.exp3(w), rb.exp3(w2)
+    q, q2 = rb.quaternion_from_rotation(R), rb.quaternion_from_rotation(R2)
+    angles = rb.euler_zyx_from_rotation(R)
+    return [
+        ("exp_step(R, w, dt)", lambda: rb.exp_step(R, w2, 0.01), {
+            "scipy": lambda: R @ Rotation.from_rotvec(0.01 * w2).as_matrix(),
+            "modern_robotics": lambda: R @ mr.MatrixExp3(mr.VecToso3(0.01 * w2)),
+            "transforms3d": lambda: R @ t3d.axangle2mat(w2, 0.01 * math.sqrt(w2 @ w2)),
+        }),
+        ("left_jacobian(w)", lambda: rb.left_jacobian(w), {"pytransform3d": lambda: pr.left_jacobian_SO3(w)}),
+        ("left_jacobian_inverse(w)", lambda: rb.left_jacobian_inverse(w), {"pytransform3d": lambda: pr.left_jacobian_SO3_inv(w)}),
+        ("rotation_distance(R1, R2)", lambda: rb.rotation_distance(R, R2), {
+            "scipy": lambda: Rotation.from_matrix(R.T @ R2).magnitude(),
+            "modern_robotics": lambda: np.linalg.norm(mr.so3ToVec(mr.MatrixLog3(mr.RotInv(R) @ R2))),
+        }),
+        ("slerp(R1, R2, s)", lambda: rb.slerp(R, R2, 0.3), {
+            "pytransform3d": lambda: pr.matrix_slerp(R, R2, 0.3),
+            "modern_robotics": lambda: R @ mr.MatrixExp3(0.3 * mr.MatrixLog3(mr.RotInv(R) @ R2)),
+        }),
+        ("quaternion_from_rotation(R)", lambda: rb.quaternion_from_rotation(R), {
+            "scipy": lambda: Rotation.from_matrix(R).as_quat(scalar_first=True),
+            "pytransform3d": lambda: pr.quaternion_from_matrix(R),
+            "transforms3d": lambda: t3q.mat2quat(R),
+            "spatialmath": lambda: smb.r2q(R),
+        }),
+        ("rotation_from_quaternion(q)", lambda: rb.rotation_from_quaternion(q), {
+            "scipy": lambda: Rotation.from_quat(q, scalar_first=True).as_matrix(),
+            "pytransform3d": lambda: pr.matrix_from_quaternion(q),
+            "transforms3d": lambda: t3q.quat2mat(q),
+            "spatialmath": lambda: smb.q2r(q),
+        }),
+        ("quaternion_product(q1, q2)", lambda: rb.quaternion_product(q, q2), {
+            "pytransform3d": lambda: pr.concatenate_quaternions(q, q2),
+            "transforms3d": lambda: t3q.qmult(q, q2),
+            "spatialmath": lambda: smb.qqmul(q, q2),
+        }),
+        ("rotation_from_euler_zyx(angles)", lambda: rb.rotation_from_euler_zyx(angles), {
+            "scipy": lambda: Rotation.from_euler("ZYX", angles).as_matrix(),
+            "pytransform3d": lambda: pr.matrix_from_euler(angles, 2, 1, 0, False),
+            "transforms3d": lambda: t3e.euler2mat(*angles, "rzyx"),
+        }),
+        ("euler_zyx_from_rotation(R)", lambda: rb.euler_zyx_from_rotation(R), {
+            "scipy": lambda: Rotation.from_matrix(R).as_euler("ZYX"),
+            "pytransform3d": lambda: pr.euler_from_matrix(R, 2, 1, 0, False),
+            "transforms3d": lambda: t3e.mat2euler(R, "rzyx"),
+        }),
+    ]
+
+
 def _times(axis, angle):
     return axis * angle
 
@@ -135,13 +191,13 @@ def print_table(title, rows, unit, scale, versus_scipy=False):
     return ratios
 
 
-def one_item():
+def one_item(title="One item (a 3-vector or a 3x3 matrix", make_rows=one_item_rows):
     rows = []
-    for name, ours, theirs in one_item_rows():
+    for name, ours, theirs in make_rows():
         best = interleaved_best({"ours": ours, **theirs})
         rows.append((name, best.pop("ours"), best))
     return print_table(
-        f"One item (a 3-vector or a 3x3 matrix; best of {ROUNDS} rounds of {CALLS} calls, the calls of a row taking turns)",
+        f"{title}; best of {ROUNDS} rounds of {CALLS} calls, the calls of a row taking turns)",
         rows, "microseconds", 1e6,
     )
 
@@ -255,7 +311,7 @@ def main():
     versions = ", ".join(f"{p} {version(DISTRIBUTIONS[p])}" for p in PEERS)
     print(f"numpy {np.__version__}, {versions}; Python {platform.python_version()}, {os.cpu_count()} CPUs,"
           f" load average {os.getloadavg()[0]:.2f} at the start")
-    ratios = one_item()
+    ratios = one_item() + one_item("One item, the functions of chapters 5 and 6", new_chapter_rows)
     batch_ratios = batch()
     accuracy()
     print(f"\nload average {os.getloadavg()[0]:.2f} at the end")

@@ -10,8 +10,10 @@ lock at β = ±π/2). ``_one`` writes each formula for one item; ``_batch`` comp
 import numpy as np
 
 from . import _batch, _one
-from ._validate import as_matrices, as_vectors, finite_floats, matrix, require_finite
+from ._validate import _nine_floats, as_matrices, as_vectors, finite_floats, matrix, require_finite
 from .rotation import ROTATION_TOLERANCE, _require_rotation
+
+_NDARRAY, _FLOAT64, _rotation_quick = np.ndarray, np.dtype(np.float64), _one.is_rotation_quick
 
 
 def rotation_from_euler_zyx(angles):
@@ -94,6 +96,13 @@ def euler_zyx_from_rotation(R):
     >>> np.round(euler_zyx_from_rotation(locked), 12) + 0.0
     array([ 0.        ,  1.57079633, -0.5       ])
     """
+    if R.__class__ is _NDARRAY and R.shape == (3, 3) and R.dtype is _FLOAT64:  # the common call: one float matrix
+        try:
+            r = _nine_floats(R)
+        except ValueError:  # not C-contiguous: read below
+            r = None
+        if r is not None and _rotation_quick(r, ROTATION_TOLERANCE):
+            return np.array(_one.euler_zyx_from_rotation(r))
     R = as_matrices(R, "R")
     if R.ndim == 2:
         return np.array(_one.euler_zyx_from_rotation(_require_rotation(R, ROTATION_TOLERANCE)))

@@ -12,11 +12,14 @@ next step goes on from wherever the last one ended.
 """
 
 import math
+import struct
 
 import numpy as np
 
 from . import _batch, _one
-from ._validate import as_matrices, as_vectors, entries, matrix, require_finite, worst_item
+from ._validate import _nine_floats, as_matrices, as_vectors, entries, matrix, require_finite, worst_item
+
+_NDARRAY, _FLOAT64, _isfinite, _three_floats = np.ndarray, np.dtype(np.float64), math.isfinite, struct.Struct("3d").unpack
 
 #: The update rules of :func:`integrate`.
 RULES = ("euler", "exp", "midpoint", "rk4")
@@ -333,6 +336,10 @@ def _step(dt):
 
 def _stepped(name, one_item, batch, R, rates, dt, body):
     """One step of a rule: ``one_item`` on Python floats for one matrix and one rate of each, else ``batch``."""
+    if R.__class__ is _NDARRAY and R.shape == (3, 3) and R.dtype is _FLOAT64:
+        out = _step_if_finite(one_item, R, rates, dt, body)  # the common call: float arrays, finite throughout
+        if out is not None:
+            return matrix(out)
     R = as_matrices(R, "R")
     rates = [as_vectors(w, "omega") for w in rates]
     for w in rates:
@@ -357,6 +364,28 @@ def _stepped(name, one_item, batch, R, rates, dt, body):
     if not np.isfinite(out).all():
         raise ValueError(f"{name} overflowed float64: dt times omega, or R, is too large")
     return out
+
+
+def _step_if_finite(one_item, R, rates, dt, body):
+    """``one_item`` on the entries of one C-contiguous float64 matrix and float64 rates (3,) when
+    every input, dt times each rate, and the result are finite; else None (the caller then finds
+    out why). A sum is finite only if every term is (it may also overflow: then None, to be safe)."""
+    ws = []
+    try:
+        for w in rates:
+            if not (w.__class__ is _NDARRAY and w.shape == (3,) and w.dtype is _FLOAT64):
+                return None
+            x, y, z = w = _three_floats(w)
+            if not _isfinite((abs(x) + abs(y) + abs(z)) * dt * 2.0):
+                return None
+            ws.append(w)
+        r = _nine_floats(R)
+    except ValueError:  # an array that is not C-contiguous
+        return None
+    if not _isfinite(sum(r)):
+        return None
+    out = one_item(r, *ws, dt, body)
+    return out if _isfinite(sum(out)) else None
 
 
 def _steps(rule, n_samples):
