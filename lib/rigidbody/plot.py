@@ -1,6 +1,6 @@
-"""matplotlib helpers for the chapters' figures: frames, vectors, the paths of rotating points, animations.
+"""matplotlib helpers for the chapters' figures: frames, vectors, the paths of rotating points, animations, convergence plots.
 
-Each function draws on a given 3D Axes and returns what it drew, so chapters stay short.
+Each function draws on a given Axes (3D, except for convergence plots) and returns what it drew, so chapters stay short.
 """
 
 import base64
@@ -248,3 +248,41 @@ def clear_drawings(ax):
     """
     for artist in list(ax.collections) + list(ax.texts) + list(ax.lines):
         artist.remove()
+
+
+def draw_convergence(ax, steps, errors, expected_orders, labels, colors=None):
+    """Draw each method's error against the step on log-log axes, with a dotted line of the slope
+    its order predicts through its error at the smallest step (chapter 5, fig-convergence).
+
+    ``steps`` holds the steps :math:`h` (positive); ``errors``, ``expected_orders`` and ``labels``
+    are dicts keyed alike: the errors at those steps (positive), the order :math:`p` of the
+    reference line :math:`\\propto h^p`, the legend entry. Returns {key: (measured, reference)}.
+
+    >>> fig, ax = plt.subplots()
+    >>> h = np.array([0.1, 0.05, 0.025])
+    >>> lines = draw_convergence(ax, h, {"euler": 3 * h}, {"euler": 1}, {"euler": "Euler"})
+    >>> np.round(lines["euler"][1].get_ydata(), 6).tolist()  # 0.075 at h = 0.025, slope 1
+    [0.3, 0.15, 0.075]
+    >>> draw_convergence(ax, h, {"euler": -h}, {"euler": 1}, {"euler": "Euler"})
+    Traceback (most recent call last):
+    ...
+    ValueError: errors['euler'] must be positive (a log-log plot); got its smallest entry -0.1
+    >>> plt.close("all")
+    """
+    steps = np.asarray(steps, dtype=float)
+    if steps.ndim != 1 or not (np.isfinite(steps).all() and (steps > 0).all()):
+        raise ValueError(f"steps must be a 1-D array of positive steps; got {steps!r}")
+    smallest = np.argmin(steps)
+    colors = colors or {}
+    drawn = {}
+    for key, error in errors.items():
+        error = np.asarray(error, dtype=float)
+        if error.shape != steps.shape:
+            raise ValueError(f"errors[{key!r}] must have one entry per step, shape {steps.shape}; got {error.shape}")
+        if not (np.isfinite(error).all() and (error > 0).all()):
+            raise ValueError(f"errors[{key!r}] must be positive (a log-log plot); got its smallest entry {error.min():.3g}")
+        (measured,) = ax.loglog(steps, error, "o-", color=colors.get(key), label=labels[key])
+        reference = error[smallest] * (steps / steps[smallest]) ** expected_orders[key]
+        (line,) = ax.loglog(steps, reference, ":", color=measured.get_color())
+        drawn[key] = (measured, line)
+    return drawn
