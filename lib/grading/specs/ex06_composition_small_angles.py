@@ -84,7 +84,8 @@ QUESTIONS = [
         Case("|phi| = 5.5", ([3.3, 0, -4.4],)),
         Case("|phi| = 2 pi - 1e-3: large entries", (((2 * np.pi - 1e-3) * UNIT).tolist(),)),
         Case("|phi| = 2 pi - 1e-7", ([0, 2 * np.pi - 1e-7, 0],), raises="ValueError"),
-        Case("|phi| = 10", ([6.0, 0, 8.0],), raises="ValueError"),
+        Case("|phi| = 10, past 2 pi: J_l is invertible", ([6.0, 0, 8.0],)),
+        Case("|phi| = 4 pi: J_l is singular", ([0, 0, 4 * np.pi],), raises="ValueError"),
     ], random=RandomCases(seed=602, count=4, make=random_phi)),
     Question("q3", "rotation_distance", 3, compare=Allclose(atol=1e-13, rtol=1e-12), title="d(R_1, R_2)",
              mistakes=(Mistake("the Frobenius norm of R_2 - R_1 (a chord), not the angle", chord),), cases=[
