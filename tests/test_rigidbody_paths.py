@@ -268,3 +268,71 @@ def test_both_paths_raise_the_same_error(call, good, bad, message, name):
         call(np.stack([good, bad]))
     assert str(one.value).startswith(message.format(name=name))
     assert str(batch.value).startswith(message.format(name=f"{name}[1]"))
+
+
+# --- the common call written out, against the general one-item path --------------------------
+# A C-contiguous float64 item is read straight from its buffer and, where the function's common
+# call is written out in one pass (skew, vee, the angular velocities, the Euler angles, the steps),
+# computed there; a view that is not C-contiguous takes the general one-item path through
+# ``_one``. The two compute the same floating-point operations: they agree bit for bit.
+
+
+def strided(a):
+    """The same values as a view that is not C-contiguous, so that the general one-item path reads it."""
+    view = np.repeat(np.asarray(a, dtype=float), 2, axis=-1)[..., ::2]
+    assert not view.flags.c_contiguous
+    return view
+
+
+def contiguous(a):
+    return np.ascontiguousarray(a, dtype=float)
+
+
+#: (name, call(w, R, Rdot, read)) with ``read`` making each array argument either C-contiguous or strided
+COMMON_CALLS = [
+    ("skew", lambda w, R, Rdot, read: rb.skew(read(w))),
+    ("vee", lambda w, R, Rdot, read: rb.vee(read(rb.skew(w)))),
+    ("spatial_angular_velocity", lambda w, R, Rdot, read: rb.spatial_angular_velocity(read(R), read(Rdot))),
+    ("body_angular_velocity", lambda w, R, Rdot, read: rb.body_angular_velocity(read(R), read(Rdot))),
+    ("euler_zyx_from_rotation", lambda w, R, Rdot, read: rb.euler_zyx_from_rotation(read(R))),
+    ("exp_step", lambda w, R, Rdot, read: rb.exp_step(read(R), read(rate(w)), 0.01, frame="space")),
+    ("euler_step", lambda w, R, Rdot, read: rb.euler_step(read(R), read(rate(w)), 0.01)),
+    ("rk4_step", lambda w, R, Rdot, read: rb.rk4_step(read(R), read(rate(w)), read(rate(w[::-1])), read(rate(w) / 2), 0.01)),
+]
+
+
+def rate(w):
+    """w scaled to at most 3 rad/s, as RATES (a rate of any size is the business of the error tests)."""
+    w = np.asarray(w, dtype=float)
+    norm = math.hypot(*w)
+    return w * (3.0 / norm) if norm > 3.0 else w
+
+
+@deterministic
+@given(st.one_of(any_vectors, near_pi), arrays(np.float64, 3, elements=st.floats(-10.0, 10.0)))
+def test_the_written_out_common_call_is_the_general_one_item_path_bit_for_bit(w, v):
+    R = rb.exp3(w)
+    Rdot = tangent(R, v)
+    for name, call in COMMON_CALLS:
+        assert np.array_equal(call(w, R, Rdot, contiguous), call(w, R, Rdot, strided)), name
+
+
+@pytest.mark.parametrize("name, call", COMMON_CALLS, ids=[name for name, _ in COMMON_CALLS])
+@pytest.mark.parametrize("w, R, Rdot", [
+    ([1.0, np.nan, 0.0], E3, Z3),  # not finite
+    ([1e308, 1e308, 0.0], 2 * E3, E3),  # a sum overflows; not a rotation
+    ([0.0, 0.0, 0.0], REFLECTION, NOT_SKEW),  # det R = -1; not tangent
+    ([0.0, 0.0, 0.0], E3 + 1e-7, rb.skew([1.0, 2.0, 3.0]) + 1e-7),  # within the tolerances, not within the quick tests
+    ([0.0, 0.0, 0.0], np.full((3, 3), np.inf), np.full((3, 3), np.nan)),
+], ids=["nan", "overflow", "reflection", "near", "inf"])
+def test_the_written_out_common_call_fails_and_passes_as_the_general_path(name, call, w, R, Rdot):
+    """Where the quick tests of the written-out call fail, the general path decides: the same
+    result or the same error for a C-contiguous item as for a strided one."""
+    def outcome(read):
+        try:
+            return call(np.array(w), R, Rdot, read)
+        except ValueError as error:
+            return str(error)
+    fast, general = outcome(contiguous), outcome(strided)
+    assert type(fast) is type(general)
+    assert fast == general if isinstance(fast, str) else np.array_equal(fast, general, equal_nan=True)

@@ -41,19 +41,6 @@ def vee(W):
     return (w32 - w23) / 2, (w13 - w31) / 2, (w21 - w12) / 2
 
 
-def vee_if_skew(W, tol):
-    """vee(W) when the root-sum-square of the diagonal of W and of the sums w_ij + w_ji is at most
-    ``tol`` (then every entry of (W + W^T)/2 is), else None: the common call, tested in one step.
-
-    >>> vee_if_skew(skew(1.0, 2.0, 3.0), 1e-9), vee_if_skew(IDENTITY, 0.5)
-    ((1.0, 2.0, 3.0), None)
-    """
-    w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
-    if math.hypot(w11, w22, w33, w12 + w21, w13 + w31, w23 + w32) <= tol:
-        return (w32 - w23) / 2, (w13 - w31) / 2, (w21 - w12) / 2
-    return None
-
-
 def is_skew(W, tol):
     """True when every entry of (W + W^T)/2 is within ``tol`` of zero (False on a NaN).
 
@@ -270,21 +257,6 @@ def is_rotation_quick(R, tol):
     return math.hypot(r11 * r11 + r21 * r21 + r31 * r31 - 1, r12 * r12 + r22 * r22 + r32 * r32 - 1,
                       r11 * r12 + r21 * r22 + r31 * r32,
                       r21 * r32 - r31 * r22 - r13, r31 * r12 - r11 * r32 - r23, r11 * r22 - r21 * r12 - r33) <= tol / 5
-
-
-def angular_velocity_if_valid(R, Rdot, velocity_matrix, rotation_tol, tangent_tol):
-    """vee of ``velocity_matrix(R, Rdot)`` (Ṙ R^T or R^T Ṙ), when R passes :func:`is_rotation_quick`
-    within ``rotation_tol`` and the velocity matrix is skew within ``tangent_tol``; else None (the
-    caller then tests the full way and says what is wrong).
-
-    >>> angular_velocity_if_valid(IDENTITY, skew(0.0, 0.0, 2.0), spatial_velocity_matrix, 1e-6, 1e-6)
-    (0.0, 0.0, 2.0)
-    >>> angular_velocity_if_valid(IDENTITY, IDENTITY, spatial_velocity_matrix, 1e-6, 1e-6) is None
-    True
-    """
-    if not is_rotation_quick(R, rotation_tol):
-        return None
-    return vee_if_skew(velocity_matrix(R, Rdot), tangent_tol)
 
 
 def product(A, B):

@@ -12,14 +12,13 @@ next step goes on from wherever the last one ended.
 """
 
 import math
-import struct
 
 import numpy as np
 
 from . import _batch, _one
-from ._validate import _nine_floats, as_matrices, as_vectors, entries, matrix, require_finite, worst_item
+from ._validate import _nine_floats, _three_floats, as_matrices, as_vectors, entries, matrix, require_finite, worst_item
 
-_NDARRAY, _FLOAT64, _isfinite, _three_floats = np.ndarray, np.dtype(np.float64), math.isfinite, struct.Struct("3d").unpack
+_NDARRAY, _FLOAT64, _isfinite = np.ndarray, np.dtype(np.float64), math.isfinite
 
 #: The update rules of :func:`integrate`.
 RULES = ("euler", "exp", "midpoint", "rk4")

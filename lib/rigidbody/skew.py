@@ -1,10 +1,15 @@
 """The skew-symmetric matrix [x] of a vector x, and its inverse vee (book eq. eq-skew)."""
 
+import math
+
 import numpy as np
 
 from . import _batch, _one
 from ._validate import (
     _nine_floats,
+    _pack_matrix_into,
+    _pack_vector_into,
+    _three_floats,
     as_matrices,
     as_vectors,
     components,
@@ -17,7 +22,7 @@ from ._validate import (
 )
 
 # the one-matrix path's names, bound once (each look-up costs a noticeable part of a call this short)
-_NDARRAY, _FLOAT64, _array, _vee_if_skew = np.ndarray, np.dtype(np.float64), np.array, _one.vee_if_skew
+_NDARRAY, _FLOAT64, _empty, _hypot, _isfinite = np.ndarray, np.dtype(np.float64), np.empty, math.hypot, math.isfinite
 
 #: How far from skew-symmetric a matrix may be before ``vee`` refuses it (absolute, per entry).
 SKEW_TOLERANCE = 1e-9
@@ -43,8 +48,8 @@ def skew(w):
 
     Notes
     -----
-    One vector takes the one-item path (``_one.skew``, Python floats); a batch the vectorised
-    one (``_batch.skew``).
+    One vector takes the one-item path (``_one.skew``, Python floats, written out for a
+    C-contiguous float64 vector); a batch the vectorised one (``_batch.skew``).
 
     Examples
     --------
@@ -53,6 +58,15 @@ def skew(w):
            [ 3.,  0., -1.],
            [-2.,  1.,  0.]])
     """
+    if w.__class__ is _NDARRAY and w.shape == (3,) and w.dtype is _FLOAT64:  # the common call: one float vector
+        try:
+            x, y, z = _three_floats(w)
+        except ValueError:  # not C-contiguous: read below
+            x = None
+        if x is not None and _isfinite(x + y + z):  # a sum is finite only if every term is
+            W = _empty((3, 3))
+            _pack_matrix_into(W, 0, 0.0, -z, y, z, 0.0, -x, -y, x, 0.0)  # _one.skew
+            return W
     w = as_vectors(w, "w")
     if w.ndim == 1:
         return matrix(_one.skew(*components(w, "w")))
@@ -83,8 +97,8 @@ def vee(W, tol=SKEW_TOLERANCE):
 
     Notes
     -----
-    One matrix takes the one-item path (``_one.vee``, Python floats); a batch the vectorised
-    one (``_batch.vee``).
+    One matrix takes the one-item path (``_one.is_skew`` and ``_one.vee``, Python floats, written
+    out in one pass for a C-contiguous float64 matrix); a batch the vectorised one (``_batch.vee``).
 
     Examples
     --------
@@ -101,11 +115,15 @@ def vee(W, tol=SKEW_TOLERANCE):
     """
     if W.__class__ is _NDARRAY and W.shape == (3, 3) and W.dtype is _FLOAT64:  # the common call: one float matrix
         try:
-            v = _vee_if_skew(_nine_floats(W), tol)
+            w11, w12, w13, w21, w22, w23, w31, w32, w33 = _nine_floats(W)
         except ValueError:  # not C-contiguous: read below
-            v = None
-        if v is not None:
-            return _array(v)
+            w11 = None
+        # In one pass, when the root-sum-square of the diagonal and of the sums w_ij + w_ji is at
+        # most tol: it bounds every entry of (W + W^T)/2, so _one.is_skew holds. Else the full test.
+        if w11 is not None and _hypot(w11, w22, w33, w12 + w21, w13 + w31, w23 + w32) <= tol:
+            w = _empty(3)
+            _pack_vector_into(w, 0, (w32 - w23) / 2, (w13 - w31) / 2, (w21 - w12) / 2)  # _one.vee
+            return w
     W = as_matrices(W, "W")
     if W.ndim == 2:
         w = entries(W)
