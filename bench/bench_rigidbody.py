@@ -8,6 +8,7 @@ round times every call of the row once (``CALLS`` calls in a loop), and the best
 Accuracy is the max error against the 50-digit mpmath reference of tests/rigidbody_reference.py.
 """
 
+import gc
 import math
 import os
 import platform
@@ -38,14 +39,22 @@ N_ACCURACY = 2000
 
 
 def interleaved_best(calls, n_calls=CALLS, rounds=ROUNDS):
-    """Best time per call (s) of each function, the functions taking turns round after round."""
+    """Best time per call (s) of each function, the functions taking turns round after round, with
+    the garbage collector off (as timeit has it: a collection would land on whichever call
+    happened to allocate the object that triggered it)."""
     best = dict.fromkeys(calls, math.inf)
-    for _ in range(rounds):
-        for name, call in calls.items():
-            start = time.perf_counter()
-            for _ in range(n_calls):
-                call()
-            best[name] = min(best[name], (time.perf_counter() - start) / n_calls)
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        for _ in range(rounds):
+            for name, call in calls.items():
+                start = time.perf_counter()
+                for _ in range(n_calls):
+                    call()
+                best[name] = min(best[name], (time.perf_counter() - start) / n_calls)
+    finally:
+        if collecting:
+            gc.enable()
     return best
 
 

@@ -10,10 +10,12 @@ lock at β = ±π/2). ``_one`` writes each formula for one item; ``_batch`` comp
 import numpy as np
 
 from . import _batch, _one
-from ._validate import _nine_floats, as_matrices, as_vectors, finite_floats, matrix, require_finite
+from ._validate import _nine_floats, _pack_vector_into, as_matrices, as_vectors, finite_floats, matrix, require_finite
 from .rotation import ROTATION_TOLERANCE, _require_rotation
 
-_NDARRAY, _FLOAT64, _rotation_quick = np.ndarray, np.dtype(np.float64), _one.is_rotation_quick
+# the one-item path's names, bound once (each look-up costs a noticeable part of a call this short)
+_NDARRAY, _FLOAT64, _empty, _rotation_quick, _angles_of = (
+    np.ndarray, np.dtype(np.float64), np.empty, _one.is_rotation_quick, _one.euler_zyx_from_rotation)
 
 
 def rotation_from_euler_zyx(angles):
@@ -102,7 +104,10 @@ def euler_zyx_from_rotation(R):
         except ValueError:  # not C-contiguous: read below
             r = None
         if r is not None and _rotation_quick(r, ROTATION_TOLERANCE):
-            return np.array(_one.euler_zyx_from_rotation(r))
+            alpha, beta, gamma = _angles_of(r)
+            angles = _empty(3)
+            _pack_vector_into(angles, 0, alpha, beta, gamma)
+            return angles
     R = as_matrices(R, "R")
     if R.ndim == 2:
         return np.array(_one.euler_zyx_from_rotation(_require_rotation(R, ROTATION_TOLERANCE)))
