@@ -26,6 +26,7 @@ from functools import cache
 from itertools import pairwise
 
 import sympy as sp
+from sympy.matrices.utilities import dotprodsimp
 
 from . import sym
 from .tex import (
@@ -320,7 +321,7 @@ def _lowest_degree(value, var):
         if entry == 0:
             continue
         for monomial in sp.Add.make_args(entry):
-            d = sp.degree(monomial, var) if monomial.is_polynomial(var) else 0
+            d = _degree(monomial, var) if monomial.is_polynomial(var) else 0
             lowest = d if lowest is None else min(lowest, d)
     return lowest
 
@@ -704,12 +705,28 @@ def _inverse(matrix, rd):
             return (total * first).applyfunc(lambda e: truncate(e, var, order))
     if matrix.rows > 3:
         return matrix.inv()
-    return matrix.adjugate(method="laplace") / _determinant(matrix)
+    cofactors, det = _cofactors_and_determinant(matrix)
+    return sp.Matrix(matrix.rows, matrix.rows, lambda i, j: sp.cancel(cofactors[j][i] / det))  # adj(M) / det M
 
 
 def _determinant(matrix):
     """det by cofactor expansion for small matrices (fast on big symbolic entries), else sympy's default."""
-    return matrix.det(method="laplace") if matrix.rows <= 3 else matrix.det()
+    return _cofactors_and_determinant(matrix)[1] if matrix.rows <= 3 else matrix.det()
+
+
+def _cofactors_and_determinant(matrix):
+    """The cofactors C_ij of a matrix of at most 3 rows, and det M = sum_j m_1j C_1j, each cancelled
+    to one fraction. Written out, and not sympy's adjugate: that simplifies every product of its
+    own (dotprodsimp), eight times slower on the rational functions of chapter 6's Jacobians."""
+    n = matrix.rows
+    if n == 1:
+        return [[sp.Integer(1)]], sp.cancel(matrix[0, 0])
+    with dotprodsimp(False):
+        def cofactor(i, j):
+            minor = matrix.minor_submatrix(i, j)
+            return (-1) ** (i + j) * sp.cancel(minor[0, 0] * minor[1, 1] - minor[0, 1] * minor[1, 0] if n == 3 else minor[0, 0])
+        cofactors = [[cofactor(i, j) for j in range(n)] for i in range(n)]
+        return cofactors, sp.cancel(sum(matrix[0, j] * cofactors[0][j] for j in range(n)))
 
 
 def _exponential(exponent, rd):
@@ -928,11 +945,30 @@ def truncate(expr, var, order):
         expr = sp.expand(expr.xreplace({f: _taylor_polynomial(f, var, order) for f in expr.atoms(*_TAYLOR)
                                         if f.has(var) and f.args[0].is_polynomial(var) and f.args[0].subs(var, 0) == 0}))
     if expr.is_polynomial(var):
-        return sp.Add(*[m for m in sp.Add.make_args(expr) if sp.degree(m, var) <= order])
+        return sp.Add(*[m for m in sp.Add.make_args(expr) if _degree(m, var) <= order])
     return sp.expand(sp.series(expr, var, 0, order + 1).removeO())
 
 
 _TAYLOR = (sp.sin, sp.cos, sp.exp, sp.sinh, sp.cosh)
+
+
+def _degree(monomial, var):
+    """The degree in ``var`` of one term of an expanded polynomial: the sum of the powers of ``var``
+    among its factors (sympy.degree builds a Poly for it, a hundred times slower), or sympy.degree
+    when ``var`` sits inside some other factor.
+
+    >>> t, a = sp.symbols("t a")
+    >>> _degree(3 * a * t**2, t), _degree(a, t), _degree(t * (a + t) ** 2, t)
+    (2, 0, 3)
+    """
+    degree = 0
+    for factor in sp.Mul.make_args(monomial):
+        base, exponent = factor.as_base_exp()
+        if base == var and exponent.is_Integer:
+            degree += int(exponent)
+        elif factor.has(var):
+            return sp.degree(monomial, var)
+    return degree
 
 
 def _taylor_polynomial(f, var, order):
