@@ -716,16 +716,12 @@ def _determinant(matrix):
 
 def _cofactors_and_determinant(matrix):
     """The cofactors C_ij of a matrix of at most 3 rows, and det M = sum_j m_1j C_1j, each cancelled
-    to one fraction. Written out, and not sympy's adjugate: that simplifies every product of its
-    own (dotprodsimp), eight times slower on the rational functions of chapter 6's Jacobians."""
+    to one fraction, with sympy's simplification of every product (dotprodsimp) off: it made the
+    inverse of chapter 6's rational Jacobians twenty times slower."""
     n = matrix.rows
-    if n == 1:
-        return [[sp.Integer(1)]], sp.cancel(matrix[0, 0])
     with dotprodsimp(False):
-        def cofactor(i, j):
-            minor = matrix.minor_submatrix(i, j)
-            return (-1) ** (i + j) * sp.cancel(minor[0, 0] * minor[1, 1] - minor[0, 1] * minor[1, 0] if n == 3 else minor[0, 0])
-        cofactors = [[cofactor(i, j) for j in range(n)] for i in range(n)]
+        cofactors = [[(-1) ** (i + j) * sp.cancel(matrix.minor_submatrix(i, j).det(method="laplace")) for j in range(n)]
+                     for i in range(n)]
         return cofactors, sp.cancel(sum(matrix[0, j] * cofactors[0][j] for j in range(n)))
 
 
