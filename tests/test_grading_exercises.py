@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from grading.compare import raised_verdict
-from grading.generate import BEGIN, END, PUBLIC, generate
+from grading.generate import BEGIN, END, PUBLIC, agree, generate, public_text, rounded
 from grading.grader import grade_notebook
 from grading.paths import exercises_dir, master_path, solutions_dir
 from grading.reference import as_argument, expected_answers
@@ -119,11 +119,43 @@ def test_trivial_submissions_fail_every_case_and_hidden_outputs_never_show_expec
 
 
 def test_regenerated_exercises_and_public_cases_equal_the_committed_ones(tmp_path):
+    """The exercises byte for byte (they hold no computed number); the public cases as parsed, within
+    the rounding of another machine's arithmetic (grading.generate.agree), since their numbers are."""
     written = generate(solutions_dir(), tmp_path, tmp_path)
     committed = [*exercises_dir().glob("*.ipynb"), *PUBLIC.glob("*.json")]
     assert sorted(p.name for p in written) == sorted(p.name for p in committed)
-    for path in committed:
+    for path in exercises_dir().glob("*.ipynb"):
         assert (tmp_path / path.name).read_text() == path.read_text(), f"{path.name} differs: run make exercises"
+    for path in PUBLIC.glob("*.json"):
+        fresh, shipped = json.loads((tmp_path / path.name).read_text()), json.loads(path.read_text())
+        assert agree(shipped, fresh), f"{path.name} differs beyond rounding: run make exercises"
+        answers = [[c["expected"], c["mistakes"]] for q in shipped["questions"].values() for c in q["cases"]]
+        assert rounded(answers) == answers, f"{path.name} ships unrounded answers: run make exercises"
+
+
+def test_make_exercises_leaves_public_cases_alone_that_agree_within_rounding(tmp_path):
+    """Regenerating over a file one last bit off (as another machine computes it) changes no byte;
+    over a real change it writes the file anew."""
+    exercise = EXERCISES[0]
+    generate(solutions_dir(), tmp_path, tmp_path)
+    path = tmp_path / f"{exercise}.json"
+
+    def write_with_first_expected_number(change):
+        cases = json.loads(path.read_text())
+        row = next(c["expected"] for q in cases["questions"].values() for c in q["cases"]
+                   if isinstance(c["expected"], list))
+        while isinstance(row[0], list):
+            row = row[0]
+        row[0] = change(row[0])
+        path.write_text(json.dumps(cases, indent=1, sort_keys=True) + "\n")
+        return path.read_text()
+
+    nudged = write_with_first_expected_number(lambda x: float(np.nextafter(x, np.inf)))
+    generate(solutions_dir(), tmp_path, tmp_path)
+    assert path.read_text() == nudged
+    write_with_first_expected_number(lambda x: x + 1e-6 * max(1.0, abs(x)))
+    generate(solutions_dir(), tmp_path, tmp_path)
+    assert path.read_text() == public_text(exercise)
 
 
 @pytest.mark.parametrize("exercise", EXERCISES)

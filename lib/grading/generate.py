@@ -3,9 +3,13 @@ becomes one ``raise NotImplementedError(...)`` line at the region's indentation,
 cleared, the cells that now raise are tagged ``raises-exception``, and each equation reference
 {eq}`label` becomes the book's number with a link (:mod:`grading.equations`).
 
-Beside the exercises, :func:`write_public_cases` writes ``grading/public/<exercise>.json``: the
-public cases with their expected answers (and what the common mistakes give for them), so that
-``check()`` works wherever the package is installed, without the masters.
+Beside the exercises, :func:`generate` writes ``grading/public/<exercise>.json``: the public
+cases with their expected answers (and what the common mistakes give for them), so that
+``check()`` works wherever the package is installed, without the masters. What it writes is the
+same on every machine: the expected answers are rounded to :data:`DIGITS` significant digits, and
+a file whose content :func:`agree` s with what is already there, within rounding, is left as it is
+(the arguments of a case are shipped exactly, since they define it; their last bits can come out
+otherwise on another machine's libm).
 
 >>> print(blank_regions("def f(x):\\n    ### BEGIN SOLUTION\\n    return x\\n    ### END SOLUTION\\n")[0])
 def f(x):
@@ -101,8 +105,65 @@ def exercise_from_master(master):
     return nb
 
 
+#: Significant digits of the shipped expected answers: far below the last bits that differ from one
+#: machine to the next (about 1e-16 relative), far above every case's tolerance (the tightest, atol
+#: 1e-12 with rtol 0 on values near 1, is 20 times the rounding's 5e-14).
+DIGITS = 13
+
+#: Two generations agree when every number differs by at most this, relative to the size of the
+#: value it is part of (a case's arguments, its expected answer).
+AGREE = 1e-11
+
+
 def as_json(value):
     return value.tolist() if hasattr(value, "tolist") else value
+
+
+def rounded(value, digits=DIGITS):
+    """``value`` (JSON-able) with every float rounded to ``digits`` significant digits, -0.0 as 0.0.
+
+    >>> rounded([2.2831853071795862, 1, None, True, [1e-300, -0.0, float("inf")]])
+    [2.28318530718, 1, None, True, [1e-300, 0.0, inf]]
+    """
+    if isinstance(value, float):
+        return float(f"{value:.{digits}g}") + 0.0
+    if isinstance(value, list):
+        return [rounded(item, digits) for item in value]
+    if isinstance(value, dict):
+        return {key: rounded(item, digits) for key, item in value.items()}
+    return value
+
+
+def magnitude(value):
+    """The largest absolute float or int in a JSON-able value (0.0 for none)."""
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return 0.0
+    if isinstance(value, int | float):
+        return abs(float(value))
+    items = value.values() if isinstance(value, dict) else value
+    return max((magnitude(item) for item in items), default=0.0)
+
+
+def agree(old, new, rel=AGREE, scale=None):
+    """Whether two generations of public cases are the same but for rounding: the same structure,
+    names and flags, and numbers within ``rel`` of the size of the value they belong to.
+
+    >>> agree({"args": [[1.0, 1e-17]]}, {"args": [[1.0 + 1e-15, -2e-17]]})
+    True
+    >>> agree({"expected": 2.0}, {"expected": 2.0001}), agree([1, 2], [1, 2, 3]), agree("x", "y")
+    (False, False, False)
+    """
+    if isinstance(old, dict) and isinstance(new, dict):
+        return old.keys() == new.keys() and all(agree(old[k], new[k], rel) for k in old)
+    if isinstance(old, list) and isinstance(new, list):
+        if scale is None:
+            scale = max(magnitude(old), magnitude(new))
+        return len(old) == len(new) and all(agree(a, b, rel, scale) for a, b in zip(old, new, strict=True))
+    numbers = (int, float)
+    if isinstance(old, numbers) and isinstance(new, numbers) and not isinstance(old, bool) and not isinstance(new, bool):
+        size = max(scale or 0.0, abs(old), abs(new))
+        return old == new or abs(old - new) <= rel * size
+    return type(old) is type(new) and old == new
 
 
 def public_cases(exercise):
@@ -113,8 +174,9 @@ def public_cases(exercise):
     spec, expected, mistakes = load_spec(exercise), expected_answers(exercise), expected_mistakes(exercise)
     questions = {}
     for q in spec.questions:
-        cases = [{"name": c.name, "args": list(c.args), "atol": c.atol, "raises": c.raises, "expected": as_json(e),
-                  "mistakes": [[name, as_json(m)] for name, m in wrong if m is not None]}
+        cases = [{"name": c.name, "args": list(c.args), "atol": c.atol, "raises": c.raises,
+                  "expected": rounded(as_json(e)),
+                  "mistakes": [[name, rounded(as_json(m))] for name, m in wrong if m is not None]}
                  for c, e, wrong in zip(q.all_cases(), expected[q.id], mistakes[q.id], strict=True) if c.public]
         questions[q.id] = {"name": q.name, "kind": q.kind, "letters": len(q.all_cases()) if q.kind == "choices" else None,
                            "cases": cases}
@@ -126,14 +188,16 @@ def public_text(exercise):
 
 
 def generate(solutions, exercises, public=PUBLIC):
-    """Write exercises/<id>.ipynb for every solutions/<id>.ipynb, and its public cases; the paths written."""
+    """Write exercises/<id>.ipynb for every solutions/<id>.ipynb, and its public cases (left as they
+    are where they agree with what this machine computes); the paths written."""
     written = []
     Path(public).mkdir(exist_ok=True)
     for master_path in sorted(Path(solutions).glob("*.ipynb")):
         master = nbformat.read(master_path, as_version=4)
         target = Path(exercises) / master_path.name
         nbformat.write(exercise_from_master(master), target)
-        cases = Path(public) / f"{master_path.stem}.json"
-        cases.write_text(public_text(master_path.stem))
+        cases, text = Path(public) / f"{master_path.stem}.json", public_text(master_path.stem)
+        if not (cases.is_file() and agree(json.loads(cases.read_text()), json.loads(text))):
+            cases.write_text(text)
         written += [target, cases]
     return written
