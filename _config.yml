@@ -4,7 +4,7 @@ author: The Rotations Book authors
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, "**/.ipynb_checkpoints", README.md, exercises, solutions, tests, lib, bench, _mathjax, _ext, artifacts]
+exclude_patterns: [_build, .venv, .venv-lab, "**/.ipynb_checkpoints", README.md, exercises, solutions, tests, lib, bench, _mathjax, _ext, artifacts]
 
 execute:
   execute_notebooks: cache
@@ -42,13 +42,15 @@ launch_buttons:
 
 sphinx:
   # The book's own extensions, in _ext/: notebook_download adds the ".ipynb" entry to each
-  # chapter's download menu; parallel_execution runs the notebooks to execute one per core;
+  # chapter's download menu; exercise_downloads points the exercises offered for download at the
+  # book they came from; parallel_execution runs the notebooks to execute one per core;
   # bibliography labels the reference list as the text cites; latex_book, latex_proofs and
   # animation_stills shape the PDF edition; pdf_download puts the PDF in every download menu;
   # html_accessibility mends what the theme misses for screen readers, keyboards and zoom;
   # tied_equations ties each chapter's displayed equations to its checks again in every build.
   local_extensions:
     notebook_download: _ext
+    exercise_downloads: _ext
     parallel_execution: _ext
     bibliography: _ext
     latex_book: _ext
@@ -73,6 +75,7 @@ sphinx:
       - sphinx_exercise
       - sphinxcontrib.bibtex
       - notebook_download
+      - exercise_downloads
       - parallel_execution
       - tied_equations
       - sphinx.ext.autodoc

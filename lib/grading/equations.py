@@ -43,13 +43,18 @@ def numbering():
     return numbers
 
 
+#: The built book as a notebook in ``exercises/`` of a checkout reaches it (the HTML build points the
+#: copies it offers for download at its own address: ``_ext/exercise_downloads.py``).
+LOCAL_BOOK = "../_build/html"
+
+
 def book_url():
     """Where the links point: the published book (html.baseurl), else the HTML built in the repository."""
     import yaml
 
     config = yaml.safe_load((REPO / "_config.yml").read_text(encoding="utf-8"))
     base = ((config.get("html") or {}).get("baseurl") or "").rstrip("/")
-    return base or "../_build/html"
+    return base or LOCAL_BOOK
 
 
 #: A label as code cells cite it, in a docstring: "(eq-rodrigues)".

@@ -18,7 +18,8 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.support import expected_conditions
 from selenium.webdriver.support.ui import WebDriverWait
 
-from tests.book import PDF, PDF_NAME
+from grading.equations import LOCAL_BOOK
+from tests.book import CONFIG, HTML, PDF, PDF_NAME
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -241,10 +242,32 @@ def test_exercise_notebooks_download_from_the_running_exercises_page(visit):
     assert exercises, "no exercise notebook in exercises/"
     offered = {urlsplit(link["href"]).path.rsplit("/", 1)[-1]: link["href"]
                for link in visit("running-exercises.html").links if link["inArticle"] and "/_downloads/" in link["href"]}
+    address = (CONFIG.get("html") or {}).get("baseurl", "").rstrip("/") or HTML.as_uri()
     for path in exercises:
         assert path.name in offered, f"running-exercises.md offers no download of exercises/{path.name}"
         status, _, body = fetch(offered[path.name])
-        assert status == 200 and body == path.read_bytes(), f"{offered[path.name]}: not exercises/{path.name}"
+        # exercises/ as committed, but linking the book it came from (_ext/exercise_downloads.py)
+        want = path.read_text(encoding="utf-8").replace(f"]({LOCAL_BOOK}/", f"]({address}/")
+        assert status == 200 and body.decode() == want, f"{offered[path.name]}: not exercises/{path.name}, relinked"
+        assert LOCAL_BOOK not in body.decode(), f"{offered[path.name]} still links {LOCAL_BOOK}"
+
+
+def test_downloaded_exercises_link_pages_and_equations_of_this_book():
+    """Each equation link of a downloaded exercise (here: to this build, as file://) lands on an
+    existing page and on that page's equation."""
+    if (CONFIG.get("html") or {}).get("baseurl"):
+        pytest.skip("html.baseurl is set: the links go to the published book, not to this build")
+    downloads = sorted((HTML / "_downloads").glob("*/ex*.ipynb"))
+    assert downloads, f"no exercise notebook under {HTML / '_downloads'}"
+    links = [link for path in downloads for link in re.findall(r"\]\((file://[^)\s]+)\)", path.read_text())]
+    assert links, "the downloaded exercises link no equation of the book"
+    for link in links:
+        page, fragment = urldefrag(link)
+        target = Path(urlsplit(page).path)
+        assert target.is_file() and HTML in target.parents, f"{link}: no page of the built book {HTML}"
+        anchors = Anchors()
+        anchors.feed(target.read_text(encoding="utf-8"))
+        assert fragment in anchors.ids, f"{link}: {target.name} has no #{fragment}"
 
 
 def test_collapsible_solutions(visit, driver, site, pages):
