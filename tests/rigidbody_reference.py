@@ -29,8 +29,8 @@ HARD_AXES = np.array(
 def hard_rotation_vectors():
     """Every hard angle along every hard axis, as (n, 3) float64 rotation vectors.
 
-    >>> w = hard_rotation_vectors()
-    >>> w.shape, bool(abs(np.linalg.norm(w, axis=1).max() - np.pi) < 1e-15)
+    >>> w = hard_rotation_vectors()  # |w| is pi within rounding: measured 2 eps in every environment, x4
+    >>> w.shape, bool(abs(np.linalg.norm(w, axis=1).max() - np.pi) <= 8 * np.finfo(float).eps)
     ((216, 3), True)
     """
     axes = HARD_AXES / np.linalg.norm(HARD_AXES, axis=1, keepdims=True)
@@ -123,7 +123,7 @@ def exactly_rounded_rotations(w):
 def exp_errors(exp3, w):
     """max |exp3(w) - exp([w])| per row of w, against the DIGITS-digit reference.
 
-    >>> from rigidbody import exp3
+    >>> from rigidbody import exp3  # the first five are w = 0, whose exp3 is I exactly: any bound will do
     >>> bool(exp_errors(exp3, hard_rotation_vectors()[:5]).max() < 1e-15)
     True
     """
@@ -142,7 +142,7 @@ def log_errors(log3, w):
     to the nearer of w and w - 2 pi w/|w| (the other rotation vector of the same rotation,
     of length 2 pi - theta): a sign error is still caught unless theta is within the error of pi.
 
-    >>> from rigidbody import log3
+    >>> from rigidbody import log3  # the first five are w = 0, whose log3(I) is 0 exactly: any bound will do
     >>> bool(log_errors(log3, hard_rotation_vectors()[:5]).max() < 1e-15)
     True
     """
@@ -155,7 +155,8 @@ def representative_error(out, w):
 
     >>> float(representative_error([0.0, 0.0, -1.0], [0.0, 0.0, 1.0]))
     2.0
-    >>> float(representative_error([0.0, 0.0, 1.0], [0.0, 0.0, 1.0 - 2 * np.pi])) < 1e-15
+    >>> # analysis: 1 - 2 fl(pi) rounded once (2 eps) plus 2 |fl(pi) - pi| (0.55 eps): 2.55 eps; x2
+    >>> bool(float(representative_error([0.0, 0.0, 1.0], [0.0, 0.0, 1.0 - 2 * np.pi])) <= 6 * np.finfo(float).eps)
     True
     """
     with mp.workdps(DIGITS):

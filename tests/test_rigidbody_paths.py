@@ -5,8 +5,13 @@ taken by a call with a batch, here a batch of one) agree on the hard cases and o
 
 The paths compute the same formula in a different order (and the batch one with tan(θ/4) in
 place of sin and cos), so they agree to a few units in the last place, not bit for bit: within
-``ULPS`` units of the rounding of the result's scale. A new library function gets a line in
-``PATHS``."""
+``ULPS`` eps times the result's scale (tests/floating.py), a bound measured as the worst over the hard
+cases, the random ones and 3000 examples of each hypothesis strategy in every environment of
+tests/fp_environments.py, times at least 4. A new library function gets a line in ``PATHS``.
+
+The written-out common call and the general one-item path (the end of this file) compute the same
+Python float operations in the same process, so they are compared bit for bit: that holds on every
+machine, whatever its rounding."""
 
 import math
 
@@ -17,6 +22,8 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 import rigidbody as rb
+from floating import EPS, eps_bound
+from rigidbody import _one
 from rigidbody_reference import (
     HARD_ANGLES,
     HARD_AXES,
@@ -25,8 +32,9 @@ from rigidbody_reference import (
     rotation_vector_distance,
 )
 
-EPS = np.finfo(float).eps
-ULPS = 8
+#: measured at most 3 eps times the scale (slerp in openblas-sandybridge; exp3, rot and rotation_from_quaternion
+#: 2.5), x4
+ULPS = 12
 HARD = hard_rotation_vectors()
 HARD_R = rb.exp3(HARD)
 deterministic = settings(max_examples=300, derandomize=True, database=None, deadline=None)
@@ -36,9 +44,9 @@ def as_batch_of_one(*args):
     return tuple(np.asarray(a, dtype=float)[None] for a in args)
 
 
-def agree_within_scale(one, batch, scale):
-    """|one - batch| <= ULPS eps scale in every entry (scale broadcasts: the size of what is compared)."""
-    return bool(np.all(np.abs(np.asarray(one, dtype=float) - batch) <= ULPS * EPS * scale))
+def agree_within_scale(one, batch, scale, ulps=ULPS):
+    """|one - batch| <= ulps eps scale in every entry (scale broadcasts: the size of what is compared)."""
+    return bool(np.all(np.abs(np.asarray(one, dtype=float) - batch) <= ulps * EPS * scale))
 
 
 def exp3_paths_agree(w):
@@ -77,7 +85,15 @@ def jacobian_inverse_paths_agree(function):
 
 
 def rotation_paths_agree(R, tol=1e-9):
-    return rb.is_rotation(R, tol) == rb.is_rotation(R[None], tol)[0]
+    """The same answer, unless max |R^T R - I| or |det R - 1| is within rounding of tol (hypothesis finds
+    such R), where each path rounds it to its own side."""
+    if rb.is_rotation(R, tol) == rb.is_rotation(R[None], tol)[0]:
+        return True
+    r = tuple(np.asarray(R, dtype=float).ravel())
+    defects = np.array([_one.orthogonality_error(r), abs(_one.det(r) - 1)])
+    # analysis: each path rounds a defect (a few rounded operations on entries of size 1) within 3 eps, so the
+    # two differ by 6 eps at most; x2
+    return bool(np.any(np.abs(defects - tol) <= eps_bound(12)))
 
 
 def axis_angle_paths_agree(w):
@@ -107,9 +123,10 @@ DRIFTED = [R @ (np.eye(3) + 0.1 * rb.skew(w)) for R, w in RATE_CASES] + [R + 1e-
 
 
 #: The one-item path finds the nearest rotation by Newton's iteration, the batch path by LAPACK's
-#: SVD: two algorithms, which agree to a few tens of units in the last place (at most 17 measured
-#: on these cases), not to ULPS; their comparisons get 4 times the scale.
-POLAR_SCALE = {None: 1.0, "svd": 4.0, "qr": 1.0}
+#: SVD: two algorithms, which agree to a few tens of units in the last place, not to ULPS. The bound
+#: for each re-orthonormalisation, in eps (entries of size 1): measured at most 17 (svd: integrate;
+#: orthonormalize 10.8), 4 (None: three steps of integrate) and 2 (qr) in every environment, x4.
+POLAR_ULPS = {None: 16, "svd": 72, "qr": 12}
 
 
 def integrate_paths_agree(R0, w):
@@ -119,7 +136,7 @@ def integrate_paths_agree(R0, w):
         for method in (None, "svd", "qr"):
             one = rb.integrate(R0, samples, 0.01, rule=rule, reorthonormalize=method)
             batch = rb.integrate(R0[None], samples[None], 0.01, rule=rule, reorthonormalize=method)[0]
-            if not agree_within_scale(one, batch, POLAR_SCALE[method]):
+            if not agree_within_scale(one, batch, 1.0, POLAR_ULPS[method]):
                 return False
     return True
 
@@ -127,7 +144,7 @@ def integrate_paths_agree(R0, w):
 def orthonormalize_paths_agree(M):
     """Newton's iteration (one item) and LAPACK's SVD (a batch) give the same nearest rotation; Gram-Schmidt too."""
     return all(agree_within_scale(rb.orthonormalize(M, method), rb.orthonormalize(M[None], method)[0],
-                                  POLAR_SCALE[method]) for method in ("svd", "qr"))
+                                  1.0, POLAR_ULPS[method]) for method in ("svd", "qr"))
 
 #: function name -> (agreement test, its arguments on the hard cases)
 PATHS = {
@@ -274,7 +291,8 @@ def test_both_paths_raise_the_same_error(call, good, bad, message, name):
 # A C-contiguous float64 item is read straight from its buffer and, where the function's common
 # call is written out in one pass (skew, vee, the angular velocities, the Euler angles, the steps),
 # computed there; a view that is not C-contiguous takes the general one-item path through
-# ``_one``. The two compute the same floating-point operations: they agree bit for bit.
+# ``_one``. The two compute the same Python float operations in the same process: they agree bit
+# for bit, on every machine.
 
 
 def strided(a):

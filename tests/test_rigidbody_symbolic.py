@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
+from floating import eps_bound
 from rigidbody import exp3, skew, sym, vee
 from rigidbody.checks import check_equation, check_numeric, check_property
 from rigidbody_reference import hard_rotation_vectors
@@ -21,6 +22,7 @@ def test_symbolic_skew_is_the_cross_product_and_vee_inverts_it():
 def test_symbolic_skew_matches_the_numeric_one():
     numeric = sp.lambdify([w], sym.skew(w), "numpy")
     for x in hard_rotation_vectors()[::11]:
+        # exact: both only copy and negate the components, no rounding
         assert np.array_equal(np.array(numeric(x), dtype=float), skew(x))
         assert np.array_equal(vee(np.array(numeric(x), dtype=float)), x)
 
@@ -30,7 +32,9 @@ def test_symbolic_rodrigues_matches_exp3():
     for x in hard_rotation_vectors()[1::9]:
         angle = np.linalg.norm(x)
         axis = x / angle if angle else np.array([1.0, 0.0, 0.0])
-        assert np.allclose(np.array(numeric(axis, angle), dtype=float), exp3(x), atol=1e-15, rtol=0)
+        # two float computations of Rodrigues' formula: measured 2 eps in every environment (1.6 eps on 3000
+        # random vectors), x4
+        assert np.allclose(np.array(numeric(axis, angle), dtype=float), exp3(x), atol=eps_bound(8), rtol=0)
 
 
 def test_cube_of_a_unit_skew_matrix_reduces_to_minus_itself():
