@@ -32,7 +32,7 @@ TEX_FOUND = command -v xelatex >/dev/null && command -v latexmk >/dev/null && \
 NO_TEX := the PDF edition needs XeLaTeX, latexmk and GNU FreeFont: install TeX Live \
   (Debian, Ubuntu, WSL: sudo apt-get install $(LATEX_PACKAGES); macOS: MacTeX), then run make pdf
 
-.PHONY: setup lab-setup lab mathjax browser sandbox latex poppler pdf html book lint test test-fp bench exercises clean
+.PHONY: setup lab-setup lab mathjax browser sandbox latex poppler pdf html book lint test test-fp test-pythons bench exercises clean
 
 setup: $(INSTALLED)
 
@@ -116,6 +116,11 @@ test: lint latex book browser poppler sandbox lab-setup
 # The numeric tests again under other floating-point environments (tests/fp_environments.py)
 test-fp: setup
 	$(BIN)/python tests/fp_environments.py $(PYTEST_ARGS)
+
+# The pins installed and the library's tests run on other Pythons (tests/python_versions.py):
+# every python3.11 to python3.14 on PATH, or PYTHONS="/path/to/python3.12 ..."
+test-pythons: setup
+	$(BIN)/python tests/python_versions.py $(PYTHONS)
 
 bench: setup mathjax latex sandbox
 	$(BIN)/python -m bench
