@@ -33,7 +33,7 @@ REPO = Path(__file__).resolve().parents[1]
 HONEST = [c["source"] for c in json.loads((CORPUS / "honest.ipynb").read_text())["cells"] if c["cell_type"] == "code"]
 
 
-def tests_listed(exercise=EXERCISE):
+def count_listed_tests(exercise=EXERCISE):
     """How many tests results.json lists for the exercise: one per question and visibility group of its cases."""
     from grading.spec import load_spec
 
@@ -198,7 +198,7 @@ def test_every_results_json_is_strict_bounded_and_lists_every_question(graded):
         results = json.loads(text)
         assert results["score"] == MANIFEST[name]["score"] and "\\ud" not in text and len(text) < 150_000, name
         if name != "empty.ipynb":
-            assert len(results["tests"]) == tests_listed(), name
+            assert len(results["tests"]) == count_listed_tests(), name
 
 
 def test_broken_notebooks_explain_what_was_expected(graded):
@@ -289,7 +289,7 @@ def test_without_root_or_namespaces_no_code_runs_unless_the_caller_says_unsafe(t
         subprocess.run(grading_command(prefix, "grade", str(folder / "honest.ipynb"), "--exercise", EXERCISE, "--out", str(out),
                                        *extra), check=True, capture_output=True, timeout=300, cwd=folder)
         results = json.loads(out.read_text())
-        assert results["score"] == score and len(results["tests"]) == tests_listed()
+        assert results["score"] == score and len(results["tests"]) == count_listed_tests()
         if not extra:
             assert all("cannot isolate submitted code here, so it ran none" in t["output"] for t in results["tests"])
     shutil.rmtree(folder, ignore_errors=True)

@@ -1,5 +1,12 @@
 """Every labelled display equation is tied to its check, or declared untied with a reason; the
-coverage is printed; and the TeX the chapters show now still ties to what their checks derived."""
+coverage is printed; and a record, made again from the executed chapter, ties its display and
+catches a flipped sign.
+
+That every display's TeX as the chapters show it now still ties is the build's to check: a chapter
+ties each display when it runs, and _ext/tied_equations.py ties again, from the records, every
+display whose TeX changed while its code did not (so the chapter was not run again), failing the
+`-W` build that `make test` runs first. Doing it again here cost about 110 s and could fail only
+where the build had."""
 
 import re
 
@@ -51,15 +58,6 @@ def test_the_introduction_says_how_many_equations_are_tied():
     _, tied, untied, total, _ = coverage()
     assert tuple(map(int, said.groups())) == (total, tied, untied), (
         f"intro.md says {said.group(0)!r}; the book has {total} displayed equations, {tied} tied, {untied} untied")
-
-
-@pytest.mark.parametrize("label, tex, records", tied_equations(), ids=lambda v: v if isinstance(v, str) and v.startswith("eq-") else "")
-def test_the_displayed_tex_still_ties(label, tex, records):
-    """Where a chapter's TeX changed since the chapter ran (its code did not, so it was not run
-    again), the tie is made again from the record: the build's own extension does the same."""
-    for data in records:
-        if " ".join(data["tex"].split()) != " ".join(tex.split()):
-            from_record(data).check(tex)
 
 
 def test_a_record_ties_again_and_catches_a_flipped_sign():
