@@ -32,7 +32,7 @@ TEX_FOUND = command -v xelatex >/dev/null && command -v latexmk >/dev/null && \
 NO_TEX := the PDF edition needs XeLaTeX, latexmk and GNU FreeFont: install TeX Live \
   (Debian, Ubuntu, WSL: sudo apt-get install $(LATEX_PACKAGES); macOS: MacTeX), then run make pdf
 
-.PHONY: setup lab-setup lab mathjax browser sandbox latex poppler pdf html book lint test test-fp test-pythons bench exercises clean
+.PHONY: setup lab-setup lab mathjax browser sandbox latex poppler pdf html book lint check test test-fp test-pythons bench exercises clean
 
 setup: $(INSTALLED)
 
@@ -109,6 +109,11 @@ book:
 # ruff, pinned in requirements.txt, configured in ruff.toml
 lint: setup
 	$(BIN)/ruff check lib tests bench _ext conftest.py
+
+# The fast tier alone (pytest -m unit; the tiers are conftest.py's TIERS): the library, the notation, the
+# doctests; no book build and no system package, in under a minute
+check: lint
+	$(BIN)/python -m pytest -m unit -q
 
 test: lint latex book browser poppler sandbox lab-setup
 	$(BIN)/python -m pytest

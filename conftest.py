@@ -6,6 +6,11 @@
   (sanitized by tests/nbval_sanitize.cfg).
 - exercises/*.ipynb: run in lax mode; unanswered questions raise in cells tagged raises-exception.
 All run in the current environment's kernel (.venv), so `import rigidbody` works everywhere.
+
+Every test is in one tier, a pytest marker (``pytest -m unit``), given here by where the test lives
+(:data:`TIERS`), or by a marker on the test itself; a test in none of them is ``unit``: quick, and
+needing neither the built book nor a system package. ``make check`` runs ``unit`` alone, the inner
+loop of a change to the library or the grader; ``make test`` runs every tier.
 """
 
 from pathlib import Path
@@ -17,6 +22,20 @@ from nbval.plugin import IPyNbFile
 
 ROOT = Path(__file__).parent
 SANITIZE = ROOT / "tests" / "nbval_sanitize.cfg"
+
+#: tier -> (what it needs, the files and folders whose tests are in it)
+TIERS = {
+    "notebooks": ("a Jupyter kernel: every chapter, master and exercise run", ["chapters/", "solutions/", "exercises/"]),
+    "book": ("the built book (make book)", ["tests/test_ties.py", "tests/test_tie_mutations.py",
+                                            "tests/test_chapter_outputs.py", "tests/test_make_book_without_root.py"]),
+    "browser": ("the built book and Debian's Chromium (make browser)", ["tests/browser/"]),
+    "pdf": ("the PDF edition (make pdf) and poppler", ["tests/test_pdf_edition.py"]),
+    "sandbox": ("the grader's sandbox: bubblewrap, libseccomp (make sandbox)",
+                ["tests/test_grading.py", "tests/test_grading_corpus.py", "tests/test_grading_exercises.py",
+                 "tests/test_grading_naive.py", "tests/test_grading_gradescope.py"]),
+    "install": ("fresh virtualenvs (make lab-setup, pip)", ["tests/test_student_install.py", "tests/test_grading_package.py"]),
+    "unit": ("nothing but .venv: the library, the notation, the doctests", []),
+}
 
 
 class Notebook(IPyNbFile):
@@ -46,6 +65,20 @@ class StrictNotebook(Notebook):
 
 def pytest_configure(config):
     config.option.nbval_current_env = True
+    for tier, (needs, _) in TIERS.items():
+        config.addinivalue_line("markers", f"{tier}: tests that need {needs}")
+
+
+def tier_of(path):
+    relative = path.relative_to(ROOT).as_posix()
+    return next((tier for tier, (_, places) in TIERS.items()
+                 if any(relative == p or (p.endswith("/") and relative.startswith(p)) for p in places)), "unit")
+
+
+def pytest_collection_modifyitems(items):
+    for item in items:
+        if not any(item.get_closest_marker(tier) for tier in TIERS):
+            item.add_marker(tier_of(Path(item.fspath)))
 
 
 def pytest_collect_file(file_path, parent):

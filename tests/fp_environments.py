@@ -59,9 +59,6 @@ NUMERIC = [
     "exercises",
 ]
 
-#: Tests among those that read the built book rather than compute (run by `make test` after the build).
-NEEDS_THE_BUILD = ["tests/test_grading_exercises.py::test_equation_numbers_and_links_are_the_built_book_s"]
-
 PROBE = r"""
 import hashlib, json, math
 import numpy as np
@@ -91,8 +88,9 @@ def main(pytest_args):
         changed = [key for key in seen if seen[key] != default[key]]
         effect = f"changes {', '.join(changed)}" if changed else "changes nothing on this machine"
         print(f"\n=== {name}: {' '.join(f'{k}={v}' for k, v in variables.items())}\n    {seen} ({effect})", flush=True)
-        deselect = [f"--deselect={test}" for test in NEEDS_THE_BUILD]
-        run = subprocess.run([sys.executable, "-m", "pytest", "-q", *NUMERIC, *deselect, *pytest_args], cwd=ROOT, env=env)
+        # less the tests that read the built book rather than compute (conftest.py's tier "book")
+        run = subprocess.run([sys.executable, "-m", "pytest", "-q", "-m", "not book", *NUMERIC, *pytest_args], cwd=ROOT,
+                             env=env)
         if run.returncode != 0:
             failed.append(name)
     print(f"\nfp environments: {len(ENVIRONMENTS) - len(failed)} of {len(ENVIRONMENTS)} passed"

@@ -222,6 +222,7 @@ def test_exercises_cite_equations_by_the_book_s_number_never_by_label():
         assert re.search(r"\[equation \(\d+\.\d+\)\]\(\.\./_build/html/chapters/[\w-]+\.html#equation-eq-[\w-]+\)", text)
 
 
+@pytest.mark.book
 def test_equation_numbers_and_links_are_the_built_book_s():
     """Each cited equation's number, as `make exercises` writes it, is the one the built HTML shows at its link."""
     from bs4 import BeautifulSoup

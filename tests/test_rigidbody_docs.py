@@ -59,6 +59,7 @@ def test_the_library_page_lists_every_public_function():
     assert ".. automodule:: rigidbody.plot\n   :members:" in text
 
 
+@pytest.mark.book
 def test_the_built_library_page_shows_every_function_and_the_one_item_formulas():
     assert BUILT_PAGE.exists(), f"no built library page at {BUILT_PAGE}: run `make book` first"
     html = BUILT_PAGE.read_text(encoding="utf-8")
