@@ -479,8 +479,8 @@ def _series(coefficients, theta):
 def one_minus_sinc(theta):
     """B(θ) = 1 - sin θ/θ for θ > 0, to rounding (the coefficient of [u]^2 in J_l).
 
-    >>> f"{one_minus_sinc(1e-4):.15e}", one_minus_sinc(math.pi)  # θ^2/6 - θ^4/120 + ...
-    ('1.666666665833333e-09', 1.0)
+    >>> f"{one_minus_sinc(1e-4):.12e}", round(one_minus_sinc(math.pi), 15)  # θ^2/6 - θ^4/120 + ...
+    ('1.666666665833e-09', 1.0)
     """
     return _series(ONE_MINUS_SINC_SERIES, theta) if theta < SERIES_BELOW else 1.0 - math.sin(theta) / theta
 
@@ -489,8 +489,8 @@ def one_minus_half_cot(theta):
     """C(θ) = 1 - (θ/2) cot(θ/2) for θ > 0, to rounding (the coefficient of [u]^2 in J_l^{-1});
     it grows without bound as θ nears 2π, where J_l is singular.
 
-    >>> f"{one_minus_half_cot(1e-4):.15e}", round(one_minus_half_cot(math.pi), 15)  # θ^2/12 + θ^4/720 + ...
-    ('8.333333334722222e-10', 1.0)
+    >>> f"{one_minus_half_cot(1e-4):.12e}", round(one_minus_half_cot(math.pi), 15)  # θ^2/12 + θ^4/720 + ...
+    ('8.333333334722e-10', 1.0)
     """
     if theta < SERIES_BELOW:
         return _series(ONE_MINUS_HALF_COT_SERIES, theta)

@@ -169,8 +169,9 @@ def matrix(r):
 def vector_norms(v):
     """Euclidean norms of (..., 3) vectors, without overflow or underflow in the squares.
 
-    >>> float(vector_norms(np.array([3e300, 4e300, 0.0]))), float(vector_norms(np.array([3e-300, 4e-300, 0.0])))
-    (5e+300, 5e-300)
+    >>> big, tiny = vector_norms(np.array([3e300, 4e300, 0.0])), vector_norms(np.array([3e-300, 4e-300, 0.0]))
+    >>> round(float(big / 5e300), 12), round(float(tiny / 5e-300), 12)  # 5e300 and 5e-300, not inf and 0
+    (1.0, 1.0)
     """
     return np.hypot(np.hypot(v[..., 0], v[..., 1]), v[..., 2])
 

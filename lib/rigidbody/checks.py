@@ -50,6 +50,14 @@ def check_equation(label, lhs, rhs, unit=None, untied=None):
 def check_numeric(label, actual, expected, atol=1e-12, untied=None):
     """Assert two numeric arrays agree within ``atol``; on failure, say where and by how much.
 
+    ``atol`` is an error bound, not the rounding one machine gave (tests/floating.py): the default,
+    1e-12 (about 4500 eps), bounds the error of entries of size up to 10 computed in up to 100
+    rounded operations (gamma_100 times 10 is 1.1e-13: a margin of 9); the largest error of the
+    chapters' checks that use it, measured in every environment of ``make test-fp``, is 208 eps
+    (J_l^{-1} up to |phi| = 6 against pytransform3d's, entries up to 20: a margin of 21). A check of
+    larger, longer or ill-conditioned computations passes its own ``atol``, and a tighter one says
+    beside it how it was chosen.
+
     >>> check_numeric("eq-demo", [1.0, 2.0], np.array([1.0, 2.0 + 1e-15]))
     eq-demo: holds numerically (atol 1e-12)
     """

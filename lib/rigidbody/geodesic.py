@@ -95,7 +95,8 @@ def slerp(R1, R2, s):
     --------
     >>> from rigidbody import rot
     >>> R = slerp(np.eye(3), rot([0, 0, 1], 2.0), 0.25)
-    >>> bool(np.allclose(R, rot([0, 0, 1], 0.5), rtol=0, atol=1e-15))
+    >>> # 1.5 eps measured in make test-fp's environments, x4 (tests/floating.py), so 6 eps:
+    >>> bool(np.allclose(R, rot([0, 0, 1], 0.5), rtol=0, atol=6 * np.finfo(float).eps))
     True
     >>> slerp(np.eye(3), rot([0, 0, 1], 2.0), np.linspace(0, 1, 5)).shape
     (5, 3, 3)

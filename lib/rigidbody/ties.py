@@ -38,7 +38,11 @@ from .tex import TexError, parse_equation
 #: The MIME type of a tie record in a notebook's outputs (the book hides it; see _ext/).
 MIME = "application/vnd.rotations-book.tie+json"
 
-#: Digits of the numeric probes that reject a wrong side quickly.
+#: Digits of the numeric probes that reject a wrong side quickly. The probes are evaluated by mpmath,
+#: software arithmetic that gives the same digits on every machine (no float64, BLAS or libm), at
+#: random points drawn by Python's own generator; so the thresholds on them below (1e-15 for a probe
+#: to count as nonzero, 1e-18 relative in the mutation screen, 1e-25 in a domain) are not float64
+#: error bounds: an expression that vanishes evaluates to about 1e-30 of its scale, far below each.
 PROBE_DIGITS = 30
 
 
@@ -235,7 +239,7 @@ class Tie:
         0 the expressions differ, and the reduction is skipped. Otherwise the numerator is brought to
         normal form (modulo sin^2 + cos^2 = 1 and |w|^2 = 1 where declared) and must be exactly 0.
         """
-        if self.decimals is not None:
+        if self.decimals is not None:  # half a unit of the last decimal shown, and slack far above 30-digit rounding
             value = complex(sp.N(expr, PROBE_DIGITS))
             return 0 if abs(value) <= 0.5 * 10.0 ** (-self.decimals) + 1e-12 else sp.Float(abs(value), 4)
         if order is not None:
