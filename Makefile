@@ -16,7 +16,7 @@ MATHJAX := _mathjax/mathjax/es5/tex-chtml.js
 # sudo, always --no-install-recommends): Chromium and its driver for the browser tests (tests/browser/);
 # bubblewrap, libseccomp, capsh and setpriv for the grader's sandbox and its tests; TeX Live and
 # fonts for the PDF edition (also `make book`, where it can install them); poppler for its tests
-BROWSER_PACKAGES := chromium chromium-driver fonts-dejavu-core
+BROWSER_PACKAGES := chromium chromium-driver fonts-dejavu-core fonts-liberation
 SANDBOX_PACKAGES := bubblewrap libcap2-bin libseccomp2 util-linux
 LATEX_PACKAGES := texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended texlive-xetex latexmk fonts-freefont-otf fonts-dejavu-core
 POPPLER_PACKAGES := poppler-utils

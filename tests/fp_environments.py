@@ -80,7 +80,7 @@ def main(pytest_args):
     if platform.machine() != "x86_64":
         print(f"fp environments: these are x86-64's; this machine is {platform.machine()}: running them anyway")
     default = probe(os.environ)
-    print(f"default environment: {default}")
+    print(f"default environment: {default}", flush=True)
     failed = []
     for name, variables in ENVIRONMENTS.items():
         env = {**os.environ, **variables}

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from grading.compare import raised_verdict
-from grading.generate import BEGIN, END, PUBLIC, agree, generate, public_text, rounded
+from grading.generate import BEGIN, END, PUBLIC, cases_agree, generate, public_text, rounded
 from grading.grader import grade_notebook
 from grading.paths import exercises_dir, master_path, solutions_dir
 from grading.reference import as_argument, expected_answers
@@ -120,7 +120,7 @@ def test_trivial_submissions_fail_every_case_and_hidden_outputs_never_show_expec
 
 def test_regenerated_exercises_and_public_cases_equal_the_committed_ones(tmp_path):
     """The exercises byte for byte (they hold no computed number); the public cases as parsed, within
-    the rounding of another machine's arithmetic (grading.generate.agree), since their numbers are."""
+    the rounding of another machine's arithmetic (grading.generate.cases_agree), since their numbers are."""
     written = generate(solutions_dir(), tmp_path, tmp_path)
     committed = [*exercises_dir().glob("*.ipynb"), *PUBLIC.glob("*.json")]
     assert sorted(p.name for p in written) == sorted(p.name for p in committed)
@@ -128,7 +128,7 @@ def test_regenerated_exercises_and_public_cases_equal_the_committed_ones(tmp_pat
         assert (tmp_path / path.name).read_text() == path.read_text(), f"{path.name} differs: run make exercises"
     for path in PUBLIC.glob("*.json"):
         fresh, shipped = json.loads((tmp_path / path.name).read_text()), json.loads(path.read_text())
-        assert agree(shipped, fresh), f"{path.name} differs beyond rounding: run make exercises"
+        assert cases_agree(path.stem, shipped, fresh), f"{path.name} differs beyond rounding: run make exercises"
         answers = [[c["expected"], c["mistakes"]] for q in shipped["questions"].values() for c in q["cases"]]
         assert rounded(answers) == answers, f"{path.name} ships unrounded answers: run make exercises"
 

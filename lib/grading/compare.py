@@ -178,16 +178,25 @@ def raised_verdict(result, expected_error):
     return Verdict(False, "no exception", f"returned a value, expected {expected_error} (this input has no right answer)")
 
 
+def looks_like(arr, mistake, atol=None):
+    """Whether an answer matches a common mistake's answer: entrywise, to 1e-6 relative (a mistake's
+    answer need not be a rotation, so the question's own comparison would not do).
+
+    >>> looks_like(np.array([1.0, 2.0]), np.array([1.0, 2.0 + 1e-9])), looks_like(np.array([1.0]), np.array([1.1]))
+    (True, False)
+    """
+    return bool(np.allclose(arr, mistake, rtol=1e-6, atol=max(atol or 0.0, 1e-8)))
+
+
 def diagnose(question, actual, expected, alternatives, atol=None):
     """The name of the first common mistake that ``actual`` matches (``alternatives``: their answers), or ''.
 
-    A mistake must be wrong by the question's own comparison; the answer matches it entrywise (a mistake's
-    answer need not be a rotation, so R R_m^T = I would not do).
+    A mistake must be wrong by the question's own comparison; the answer matches it by :func:`looks_like`.
     """
     for name, alternative in alternatives:
         if alternative is None or question.compare(alternative, expected, atol=atol).ok:
             continue
         arr = as_numbers(actual, alternative)
-        if not isinstance(arr, Verdict) and np.allclose(arr, alternative, rtol=1e-6, atol=max(atol or 0.0, 1e-8)):
+        if not isinstance(arr, Verdict) and looks_like(arr, alternative, atol):
             return name
     return ""

@@ -7,9 +7,12 @@ Beside the exercises, :func:`generate` writes ``grading/public/<exercise>.json``
 cases with their expected answers (and what the common mistakes give for them), so that
 ``check()`` works wherever the package is installed, without the masters. What it writes is the
 same on every machine: the expected answers are rounded to :data:`DIGITS` significant digits, and
-a file whose content :func:`agree` s with what is already there, within rounding, is left as it is
-(the arguments of a case are shipped exactly, since they define it; their last bits can come out
-otherwise on another machine's libm).
+a file that :func:`cases_agree` with what this machine computes is left as it is: the arguments of
+each case within :data:`AGREE` of their size (they are shipped exactly, since they define the case,
+and their last bits can come out otherwise on another machine's libm), and the answers within what
+the question's own comparison tells apart (an ill-conditioned answer, such as the angle 1e-9
+between R and R Rot(a, 1e-9), differs from machine to machine in its eighth digit, far inside the
+grade's tolerance).
 
 >>> print(blank_regions("def f(x):\\n    ### BEGIN SOLUTION\\n    return x\\n    ### END SOLUTION\\n")[0])
 def f(x):
@@ -23,7 +26,9 @@ import json
 from pathlib import Path
 
 import nbformat
+import numpy as np
 
+from .compare import looks_like
 from .equations import link_equations, number_labels, numbering
 from .extract import defined_names
 
@@ -110,8 +115,8 @@ def exercise_from_master(master):
 #: 1e-12 with rtol 0 on values near 1, is 20 times the rounding's 5e-14).
 DIGITS = 13
 
-#: Two generations agree when every number differs by at most this, relative to the size of the
-#: value it is part of (a case's arguments, its expected answer).
+#: Two generations of a case's arguments agree when every number differs by at most this, relative
+#: to the size of the argument it is part of.
 AGREE = 1e-11
 
 
@@ -145,8 +150,8 @@ def magnitude(value):
 
 
 def agree(old, new, rel=AGREE, scale=None):
-    """Whether two generations of public cases are the same but for rounding: the same structure,
-    names and flags, and numbers within ``rel`` of the size of the value they belong to.
+    """Whether two JSON-able values are the same but for rounding: the same structure, names and
+    flags, and numbers within ``rel`` of the size of the list they belong to.
 
     >>> agree({"args": [[1.0, 1e-17]]}, {"args": [[1.0 + 1e-15, -2e-17]]})
     True
@@ -164,6 +169,42 @@ def agree(old, new, rel=AGREE, scale=None):
         size = max(scale or 0.0, abs(old), abs(new))
         return old == new or abs(old - new) <= rel * size
     return type(old) is type(new) and old == new
+
+
+def same_answer(question, case, old, new):
+    """Whether the question's own comparison, at the case's tolerance, takes ``old`` for ``new``."""
+    if question.kind == "choices" or old is None or new is None:
+        return old == new
+    return question.compare(np.asarray(old, dtype=float), np.asarray(new, dtype=float), atol=case["atol"]).ok
+
+
+def same_mistake(case, old, new):
+    """Whether ``old`` and ``new`` are the same common mistake's answer, as check() tells mistakes apart."""
+    return old == new or looks_like(np.asarray(old, dtype=float), np.asarray(new, dtype=float), case["atol"])
+
+
+def cases_agree(exercise, old, new):
+    """Whether two generations of an exercise's public cases differ only by rounding: the same
+    questions, cases, names and flags; arguments that :func:`agree`; expected answers that the
+    question's comparison cannot tell apart, and mistakes' answers that check() cannot."""
+    from .spec import load_spec
+
+    if old.keys() != new.keys() or old["exercise"] != new["exercise"] or old["questions"].keys() != new["questions"].keys():
+        return False
+    for question in load_spec(exercise).questions:
+        a, b = old["questions"].get(question.id), new["questions"].get(question.id)
+        if a is None or b is None or {**a, "cases": None} != {**b, "cases": None} or len(a["cases"]) != len(b["cases"]):
+            return False
+        for x, y in zip(a["cases"], b["cases"], strict=True):
+            plain = ("args", "expected", "mistakes")
+            if x.keys() != y.keys() or any(x[k] != y[k] for k in x if k not in plain) or not agree(x["args"], y["args"]):
+                return False
+            if [name for name, _ in x["mistakes"]] != [name for name, _ in y["mistakes"]]:
+                return False
+            if not same_answer(question, x, x["expected"], y["expected"]) or not all(
+                    same_mistake(x, m, n) for (_, m), (_, n) in zip(x["mistakes"], y["mistakes"], strict=True)):
+                return False
+    return True
 
 
 def public_cases(exercise):
@@ -197,7 +238,7 @@ def generate(solutions, exercises, public=PUBLIC):
         target = Path(exercises) / master_path.name
         nbformat.write(exercise_from_master(master), target)
         cases, text = Path(public) / f"{master_path.stem}.json", public_text(master_path.stem)
-        if not (cases.is_file() and agree(json.loads(cases.read_text()), json.loads(text))):
+        if not (cases.is_file() and cases_agree(master_path.stem, json.loads(cases.read_text()), json.loads(text))):
             cases.write_text(text)
         written += [target, cases]
     return written
