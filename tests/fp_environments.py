@@ -15,7 +15,9 @@ Before the tests, each environment is probed in a fresh interpreter and the prob
 BLAS kernel (threadpoolctl), whether numpy still dispatches to X86_V3, and whether libm's results
 changed from the default environment's on fixed inputs; an environment that changes nothing on
 this machine is reported as such (and its run still made). The tests pass in every environment, or
-the command fails. Extra arguments go to pytest (``make test-fp PYTEST_ARGS=-x``).
+the command fails. Extra arguments go to pytest (``make test-fp PYTEST_ARGS=-x``). Without them, the
+run is recorded in ``tests/fp_environments.md`` (date, commit, machine, and each environment's probe
+and pytest result), the file the README points to.
 """
 
 import json
@@ -23,9 +25,13 @@ import os
 import platform
 import subprocess
 import sys
+import time
 from pathlib import Path
 
+from run_record import machine_header, summary_line
+
 ROOT = Path(__file__).resolve().parent.parent
+RECORD = ROOT / "tests" / "fp_environments.md"
 
 #: Name -> the environment variables that make it (x86-64 names: OpenBLAS's kernels, numpy's
 #: feature groups and glibc's hwcaps are those of that architecture).
@@ -81,20 +87,33 @@ def main(pytest_args):
         print(f"fp environments: these are x86-64's; this machine is {platform.machine()}: running them anyway")
     default = probe(os.environ)
     print(f"default environment: {default}", flush=True)
-    failed = []
+    rows, failed = [], []
     for name, variables in ENVIRONMENTS.items():
         env = {**os.environ, **variables}
         seen = probe(env)
         changed = [key for key in seen if seen[key] != default[key]]
         effect = f"changes {', '.join(changed)}" if changed else "changes nothing on this machine"
-        print(f"\n=== {name}: {' '.join(f'{k}={v}' for k, v in variables.items())}\n    {seen} ({effect})", flush=True)
+        setting = " ".join(f"{k}={v}" for k, v in variables.items())
+        print(f"\n=== {name}: {setting}\n    {seen} ({effect})", flush=True)
         # less the tests that read the built book rather than compute (conftest.py's tier "book")
+        start = time.monotonic()
         run = subprocess.run([sys.executable, "-m", "pytest", "-q", "-m", "not book", *NUMERIC, *pytest_args], cwd=ROOT,
-                             env=env)
+                             env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        print(run.stdout, flush=True)
         if run.returncode != 0:
             failed.append(name)
-    print(f"\nfp environments: {len(ENVIRONMENTS) - len(failed)} of {len(ENVIRONMENTS)} passed"
-          + (f"; failed: {', '.join(failed)}" if failed else ""))
+        rows.append(f"| {name} | `{setting}` | {seen['blas']}, numpy X86_V3 {seen['numpy X86_V3']}, libm {seen['libm']}: "
+                    f"{effect} | {summary_line(run.stdout)} | {time.monotonic() - start:.0f} s |")
+    verdict = f"{len(ENVIRONMENTS) - len(failed)} of {len(ENVIRONMENTS)} passed" + (
+        f"; failed: {', '.join(failed)}" if failed else "")
+    print(f"\nfp environments: {verdict}")
+    if not pytest_args:
+        RECORD.write_text("\n".join([
+            "# The numeric tests in other floating-point environments", "",
+            "Written by `make test-fp` (tests/fp_environments.py); do not edit by hand.", "",
+            *machine_header(), f"- default environment: {default}", f"- result: {verdict}", "",
+            "| environment | variables | what it changed here | pytest | time |", "| --- | --- | --- | --- | --- |",
+            *rows, ""]), encoding="utf-8")
     return 1 if failed else 0
 
 

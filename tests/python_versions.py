@@ -4,7 +4,8 @@ For each interpreter (``make test-pythons PYTHONS="python3.12 python3.13"``; by 
 ``python3.N`` on PATH with N from 11 to 14 that runs), in a fresh virtualenv in a temporary folder:
 ``pip install -r requirements.txt`` (the authors' pins), ``pip install -r requirements-student.txt``
 in a second one (the students'), then the library's unit and property tests and the doctests of
-``lib/`` with the first. Prints one line per interpreter and fails if any failed.
+``lib/`` with the first. Prints one line per interpreter and fails if any failed; the run is
+recorded in ``tests/python_versions.md``, the file the README points to.
 """
 
 import shutil
@@ -13,7 +14,10 @@ import sys
 import tempfile
 from pathlib import Path
 
+from run_record import machine_header
+
 ROOT = Path(__file__).resolve().parent.parent
+RECORD = ROOT / "tests" / "python_versions.md"
 TESTS = ["tests/test_rigidbody_unit.py", "tests/test_rigidbody_properties.py", "tests/test_rigidbody_errors.py", "lib"]
 
 
@@ -26,8 +30,8 @@ def default_pythons():
     return found
 
 
-def step(what, command, log, **kwargs):
-    done = subprocess.run(command, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, **kwargs)
+def step(what, command, log):
+    done = subprocess.run(command, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT)
     if done.returncode != 0:
         raise RuntimeError(f"{what} failed (exit {done.returncode})")
 
@@ -54,7 +58,7 @@ def try_python(python, folder):
 
 def main(pythons):
     pythons = pythons or default_pythons()
-    failed = 0
+    header, failed, rows = machine_header(), 0, []
     for python in pythons:
         folder = Path(tempfile.mkdtemp(prefix="python-versions-"))
         try:
@@ -64,7 +68,14 @@ def main(pythons):
             shutil.rmtree(ROOT / "lib" / "build", ignore_errors=True)
         failed += verdict.startswith("FAILED")
         print(f"Python {version} ({python}): {verdict}", flush=True)
-    print(f"python versions: {len(pythons) - failed} of {len(pythons)} passed")
+        rows.append(f"| {version} | {verdict.splitlines()[0]} |")
+    result = f"{len(pythons) - failed} of {len(pythons)} passed"
+    print(f"python versions: {result}")
+    RECORD.write_text("\n".join([
+        "# The pins and the library's tests on each Python", "",
+        "Written by `make test-pythons` (tests/python_versions.py); do not edit by hand.", "",
+        *header, f"- result: {result}", "", "| Python | fresh venvs from requirements.txt and requirements-student.txt, then the tests |",
+        "| --- | --- |", *rows, ""]), encoding="utf-8")
     return 1 if failed else 0
 
 

@@ -57,9 +57,8 @@ def reader():
         (copy / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, copy / name)
     shutil.copytree(CACHE, copy / "_build" / ".jupyter_cache")
-    env = {"PATH": str(path_without_tex(home / "bin")), "HOME": str(home), "LANG": "C.UTF-8"}
     (home / "tmp").mkdir()
-    env = {**env, "TMPDIR": str(home / "tmp")}
+    env = {"PATH": str(path_without_tex(home / "bin")), "HOME": str(home), "TMPDIR": str(home / "tmp"), "LANG": "C.UTF-8"}
     as_reader = []
     if os.geteuid() == 0:
         as_reader = ["bwrap", "--unshare-user", "--uid", str(READER), "--gid", str(READER), "--ro-bind", "/", "/",
