@@ -22,6 +22,8 @@ from pathlib import Path
 
 import pytest
 
+from grading.gradescope import canonical_name, read_pins
+
 ROOT = Path(__file__).resolve().parents[1]
 LAB = ROOT / ".venv-lab"
 LAB_BIN = LAB / "bin"
@@ -38,21 +40,6 @@ UNPINNED = {"pip", "setuptools", "rotations-book"}
 
 #: appended to the executed copies: which Python the kernel is, and where its self-check comes from
 WHICH_KERNEL = 'import sys, grading\nprint("sys.prefix:", sys.prefix)\nprint("grading:", grading.__file__)'
-
-
-def canonical(name):
-    return re.sub(r"[-_.]+", "-", name).lower()
-
-
-def pins(path):
-    """{name: version} of the `name==version` lines of a requirements or constraints file."""
-    found = {}
-    for line in path.read_text(encoding="utf-8").splitlines():
-        line = line.split("#", 1)[0].strip()
-        if "==" in line:
-            name, version = line.split("==", 1)
-            found[canonical(name)] = version.strip()
-    return found
 
 
 @pytest.fixture(scope="module")
@@ -88,7 +75,7 @@ def test_requirements_student_pins_exactly_the_versions_of_requirements_txt():
     assert "./lib" in lines, "requirements-student.txt must install the book's package, not editable, as ./lib"
     loose = [line for line in lines if line not in ("-c constraints.txt", "./lib") and not re.fullmatch(r"[A-Za-z0-9_.-]+==[^=<>~!,;\s]+", line)]
     assert not loose, f"requirements-student.txt: these lines are not exact `name==version` pins: {loose}"
-    student, author = pins(ROOT / "requirements-student.txt"), pins(ROOT / "requirements.txt")
+    student, author = read_pins(ROOT / "requirements-student.txt"), read_pins(ROOT / "requirements.txt")
     assert set(student) == STUDENT_PACKAGES - {"rotations-book"}, f"requirements-student.txt pins {sorted(student)}"
     differ = {name: (version, author.get(name)) for name, version in student.items() if author.get(name) != version}
     assert not differ, f"requirements-student.txt and requirements.txt pin different versions (student, author): {differ}"
@@ -98,14 +85,14 @@ def test_the_student_venv_has_the_notebook_packages_all_pinned_and_no_author_too
     listed = subprocess.run([str(lab / "python"), "-m", "pip", "list", "--format=json"], capture_output=True, text=True,
                             env=isolated_env(tmp_path), timeout=120)
     assert listed.returncode == 0, f"pip list in {LAB} failed:\n{listed.stderr}"
-    installed = {canonical(p["name"]): p for p in json.loads(listed.stdout)}
+    installed = {canonical_name(p["name"]): p for p in json.loads(listed.stdout)}
     missing = STUDENT_PACKAGES - set(installed)
     assert not missing, f"{LAB} lacks {sorted(missing)}: run `make lab-setup`"
     author = AUTHOR_TOOLS & set(installed)
     assert not author, f"{LAB} holds author tools a student does not need: {sorted(author)} (requirements-student.txt pulls them in)"
     editable = installed["rotations-book"].get("editable_project_location")
     assert editable is None, f"rotations-book is installed editable (from {editable}); requirements-student.txt must install ./lib as a copy"
-    pinned = pins(ROOT / "constraints.txt") | pins(ROOT / "requirements-student.txt")
+    pinned = read_pins(ROOT / "constraints.txt") | read_pins(ROOT / "requirements-student.txt")
     unpinned = sorted(f"{name}=={p['version']}" for name, p in installed.items() if name not in pinned and name not in UNPINNED)
     assert not unpinned, f"{LAB} holds packages that constraints.txt does not pin: {unpinned} (add their exact pins there)"
     stale = sorted(f"{name}: {p['version']} installed, {pinned[name]} pinned" for name, p in installed.items()

@@ -4,6 +4,7 @@ The zip holds setup.sh (installs the pinned dependencies), run_autograder, requi
 the packages lib/grading and lib/rigidbody, and the exercise's solution master.
 """
 
+import re
 import zipfile
 from pathlib import Path
 
@@ -45,15 +46,30 @@ PYTHON="$ROOT/venv/bin/python"
 """
 
 
+def canonical_name(name):
+    """A distribution's name as PEP 503 compares names.
+
+    >>> canonical_name("Jupyter_Book"), canonical_name("ruamel.yaml")
+    ('jupyter-book', 'ruamel-yaml')
+    """
+    return re.sub(r"[-_.]+", "-", name).strip().lower()
+
+
+def read_pins(path):
+    """{canonical name: version} of the ``name==version`` lines of a requirements or constraints file."""
+    pins = {}
+    for line in Path(path).read_text(encoding="utf-8").splitlines():
+        line = line.split("#", 1)[0].strip()
+        if "==" in line:
+            name, version = line.split("==", 1)
+            pins[canonical_name(name)] = version.strip()
+    return pins
+
+
 def pinned_requirements(constraints=REPO / "constraints.txt"):
     """The requirement lines of DEPENDENCIES, with the exact pins of constraints.txt/requirements.txt."""
-    pins = {}
-    for source in (constraints, REPO / "requirements.txt"):
-        for line in Path(source).read_text().splitlines():
-            if "==" in line and not line.startswith("#"):
-                name, version = line.split("==", 1)
-                pins[name.strip().lower().replace("_", "-")] = version.strip()
-    return [f"{name}=={pins[name.lower().replace('_', '-')]}" for name in DEPENDENCIES]
+    pins = {**read_pins(constraints), **read_pins(REPO / "requirements.txt")}
+    return [f"{name}=={pins[canonical_name(name)]}" for name in DEPENDENCIES]
 
 
 def package_files(package):
