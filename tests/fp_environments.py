@@ -85,7 +85,7 @@ def probe(env):
 def main(pytest_args):
     if platform.machine() != "x86_64":
         print(f"fp environments: these are x86-64's; this machine is {platform.machine()}: running them anyway")
-    default = probe(os.environ)
+    header, default = machine_header(), probe(os.environ)
     print(f"default environment: {default}", flush=True)
     rows, failed = [], []
     for name, variables in ENVIRONMENTS.items():
@@ -111,7 +111,7 @@ def main(pytest_args):
         RECORD.write_text("\n".join([
             "# The numeric tests in other floating-point environments", "",
             "Written by `make test-fp` (tests/fp_environments.py); do not edit by hand.", "",
-            *machine_header(), f"- default environment: {default}", f"- result: {verdict}", "",
+            *header, f"- default environment: {default}", f"- result: {verdict}", "",
             "| environment | variables | what it changed here | pytest | time |", "| --- | --- | --- | --- | --- |",
             *rows, ""]), encoding="utf-8")
     return 1 if failed else 0
