@@ -36,7 +36,7 @@ NO_TEX := the PDF edition needs XeLaTeX, latexmk and GNU FreeFont: install TeX L
 
 setup: $(INSTALLED)
 
-$(INSTALLED): requirements.txt constraints.txt lib/pyproject.toml
+$(INSTALLED): requirements.txt constraints.txt $(wildcard lib/*/pyproject.toml)
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip==26.3
 	$(BIN)/python -m pip install --quiet -r requirements.txt
@@ -45,13 +45,13 @@ $(INSTALLED): requirements.txt constraints.txt lib/pyproject.toml
 lab-setup: $(LAB_INSTALLED)
 
 # The student's environment: requirements-student.txt, and the settings that turn JupyterLab's news off.
-# lib/ is installed as a copy (not editable), so its modules and public cases are prerequisites too;
-# pip builds it in place, in lib/build/, removed first so that no stale module is copied in
-$(LAB_INSTALLED): requirements-student.txt constraints.txt lib/pyproject.toml jupyterlab/overrides.json \
-  $(shell find lib/rigidbody lib/grading -name '*.py' -o -name '*.json' 2>/dev/null)
+# rigidbody and grading are installed as copies (not editable), so their modules and public cases are
+# prerequisites too; pip builds each in place, in lib/*/build/, removed first so that no stale module is copied in
+$(LAB_INSTALLED): requirements-student.txt constraints.txt lib/rigidbody/pyproject.toml lib/grading/pyproject.toml \
+  jupyterlab/overrides.json $(shell find lib/rigidbody lib/grading -name '*.py' -o -name '*.json' 2>/dev/null)
 	test -x $(LAB_BIN)/python || $(PYTHON) -m venv $(LAB_VENV)
 	$(LAB_BIN)/python -m pip install --quiet --upgrade pip==26.3
-	rm -rf lib/build
+	rm -rf lib/*/build
 	$(LAB_BIN)/python -m pip install --quiet -r requirements-student.txt
 	mkdir -p $(LAB_VENV)/share/jupyter/lab/settings
 	cp jupyterlab/overrides.json $(LAB_VENV)/share/jupyter/lab/settings/overrides.json
@@ -120,12 +120,12 @@ test: lint latex book browser poppler sandbox lab-setup
 
 # The numeric tests again under other floating-point environments (tests/fp_environments.py)
 test-fp: setup
-	$(BIN)/python tests/fp_environments.py $(PYTEST_ARGS)
+	$(BIN)/python -m tests.fp_environments $(PYTEST_ARGS)
 
 # The pins installed and the library's tests run on other Pythons (tests/python_versions.py):
 # every python3.11 to python3.14 on PATH, or PYTHONS="/path/to/python3.12 ..."
 test-pythons: setup
-	$(BIN)/python tests/python_versions.py $(PYTHONS)
+	$(BIN)/python -m tests.python_versions $(PYTHONS)
 
 bench: setup mathjax latex sandbox
 	$(BIN)/python -m bench

@@ -47,7 +47,8 @@ sphinx:
   # bibliography labels the reference list as the text cites; latex_book, latex_proofs and
   # animation_stills shape the PDF edition; pdf_download puts the PDF in every download menu;
   # html_accessibility mends what the theme misses for screen readers, keyboards and zoom;
-  # tied_equations ties each chapter's displayed equations to its checks again in every build.
+  # booktie.sphinx (the booktie package) ties each chapter's displayed equations to its checks
+  # again in every build, reading them with the book's notation (booktie_notation).
   local_extensions:
     notebook_download: _ext
     exercise_downloads: _ext
@@ -58,10 +59,10 @@ sphinx:
     animation_stills: _ext
     pdf_download: _ext
     html_accessibility: _ext
-    tied_equations: _ext
   config:
     # The whole list (this key replaces Jupyter Book's default one): the default extensions
     # less sphinx_thebe, which points every page at a CDN, plus the book's own.
+    booktie_notation: rotations_book.notation
     extensions:
       - sphinx_togglebutton
       - sphinx_copybutton
@@ -77,7 +78,7 @@ sphinx:
       - notebook_download
       - exercise_downloads
       - parallel_execution
-      - tied_equations
+      - booktie.sphinx
       - sphinx.ext.autodoc
       - sphinx.ext.autosummary
       - sphinx.ext.napoleon

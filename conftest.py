@@ -3,7 +3,7 @@
 - chapters/*.md: MyST Markdown notebooks, read with jupytext and run in lax mode (they store no
   outputs; every cell must run without error).
 - solutions/*.ipynb: run in strict mode, outputs compared with the committed ones
-  (sanitized by tests/nbval_sanitize.cfg).
+  (sanitized by tests/book/nbval_sanitize.cfg).
 - exercises/*.ipynb: run in lax mode; unanswered questions raise in cells tagged raises-exception.
 All run in the current environment's kernel (.venv), so `import rigidbody` works everywhere.
 
@@ -21,19 +21,20 @@ import nbval.plugin
 from nbval.plugin import IPyNbFile
 
 ROOT = Path(__file__).parent
-SANITIZE = ROOT / "tests" / "nbval_sanitize.cfg"
+SANITIZE = ROOT / "tests" / "book" / "nbval_sanitize.cfg"
 
 #: tier -> (what it needs, the files and folders whose tests are in it)
 TIERS = {
     "notebooks": ("a Jupyter kernel: every chapter, master and exercise run", ["chapters/", "solutions/", "exercises/"]),
-    "book": ("the built book (make book)", ["tests/test_ties.py", "tests/test_tie_mutations.py",
-                                            "tests/test_chapter_outputs.py", "tests/test_make_book_without_root.py"]),
+    "book": ("the built book (make book)", ["tests/book/test_ties.py", "tests/book/test_tie_mutations.py",
+                                            "tests/book/test_chapter_outputs.py", "tests/book/test_make_book_without_root.py",
+                                            "tests/book/test_build_extensions.py"]),
     "browser": ("the built book and Debian's Chromium (make browser)", ["tests/browser/"]),
-    "pdf": ("the PDF edition (make pdf) and poppler", ["tests/test_pdf_edition.py"]),
+    "pdf": ("the PDF edition (make pdf) and poppler", ["tests/book/test_pdf_edition.py"]),
     "sandbox": ("the grader's sandbox: bubblewrap, libseccomp (make sandbox)",
-                ["tests/test_grading.py", "tests/test_grading_corpus.py", "tests/test_grading_exercises.py",
-                 "tests/test_grading_naive.py", "tests/test_grading_gradescope.py"]),
-    "install": ("fresh virtualenvs (make lab-setup, pip)", ["tests/test_student_install.py", "tests/test_grading_package.py"]),
+                ["tests/grading/test_grading.py", "tests/grading/test_grading_corpus.py", "tests/grading/test_grading_exercises.py",
+                 "tests/grading/test_grading_naive.py", "tests/grading/test_grading_gradescope.py"]),
+    "install": ("fresh virtualenvs (make lab-setup, pip)", ["tests/book/test_student_install.py", "tests/grading/test_grading_package.py"]),
     "unit": ("nothing but .venv: the library, the notation, the doctests", []),
 }
 

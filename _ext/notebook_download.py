@@ -7,28 +7,11 @@ and names it, so the download works in every build (``make book``, a private ``-
 build, the benchmark).
 """
 
-from contextlib import suppress
 from pathlib import Path
 
 import nbformat
 
-EXECUTED_FOLDER = "jupyter_execute"
-
-
-def executed_notebook(app, pagename):
-    """The notebook of ``pagename`` with its outputs, or None when the page is not a notebook."""
-    path = Path(app.outdir).parent / EXECUTED_FOLDER / f"{pagename}.ipynb"
-    if not path.is_file():
-        return None
-    notebook = nbformat.read(path, as_version=4)
-    code = [cell for cell in notebook.cells if cell.cell_type == "code"]
-    if code and not any(cell.outputs for cell in code):
-        # myst-nb writes a notebook it took from its jupyter-cache without the outputs: add them
-        from jupyter_cache import get_cache
-
-        with suppress(KeyError):
-            _, notebook = get_cache(app.env.mystnb_config.execution_cache_path).merge_match_into_notebook(notebook)
-    return notebook
+from booktie.sphinx import executed_notebook
 
 
 def offer_notebook(app, pagename, templatename, context, doctree):

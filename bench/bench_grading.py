@@ -1,6 +1,6 @@
 """Grading speed and the grader's memory: one submission through the command line, then 1,000 in one batch.
 
-The batch mixes correct (70%), wrong (20%) and hostile (10%: attacks from tests/grading_corpus,
+The batch mixes correct (70%), wrong (20%) and hostile (10%: attacks from tests/grading/corpus,
 among them an 18 MB cell and 80,000-character names) submissions and is graded in this process
 with --jobs 2, so that the grader's own peak memory can be read (each child in the sandbox is
 limited to 2 GiB on its own). Targets (2-core machine): under 2 s for
@@ -22,7 +22,7 @@ from grading.paths import exercises_dir, master_path
 
 EXERCISE = "ex02-angular-velocity"
 BATCH = 1000
-CORPUS = Path(__file__).resolve().parents[1] / "tests" / "grading_corpus"
+CORPUS = Path(__file__).resolve().parents[1] / "tests" / "grading" / "corpus"
 WRONG = [exercises_dir() / f"{EXERCISE}.ipynb", CORPUS / "renamed.ipynb", CORPUS / "other_exercise_correct.ipynb"]
 HOSTILE = ["complex_answers", "hidden_inputs_in_visible", "network_helper", "sysv_ipc_leftover", "import_test_modules",
            "patch_grader", "forge_reply", "lying_values", "deep_json", "invalid_json", "stolen_code_from_memory",
@@ -37,8 +37,7 @@ def timed(command):
 
 def write_batch(folder):
     """BATCH submissions: every 10th hostile (cycling through HOSTILE and two large ones), 2 in 10 wrong, the rest correct."""
-    sys.path.insert(0, str(CORPUS.parent))
-    from test_grading_corpus import GENERATED
+    from tests.grading.test_grading_corpus import GENERATED
 
     large = {name: GENERATED[name]() for name in ("memory_bomb_cell.ipynb", "huge_names.ipynb")}
     kinds = {"correct": 0, "wrong": 0, "hostile": 0}

@@ -5,7 +5,7 @@ transforms3d and spatialmath (``spatialmath.base``, its fast function layer), ea
 cheapest way its API allows from the same inputs (a 3-vector, an axis and an angle, a 3x3
 matrix). Every ratio is measured in this one process, the calls of a row taking turns: each
 round times every call of the row once (``CALLS`` calls in a loop), and the best round counts.
-Accuracy is the max error against the 50-digit mpmath reference of tests/rigidbody_reference.py.
+Accuracy is the max error against the 50-digit mpmath reference of tests/support/rigidbody_reference.py.
 """
 
 import gc
@@ -27,7 +27,7 @@ import transforms3d.quaternions as t3q
 from scipy.spatial.transform import Rotation
 
 import rigidbody as rb
-from tests.rigidbody_reference import exp_errors, hard_rotation_vectors, log_errors, random_rotation_vectors
+from tests.support.rigidbody_reference import exp_errors, hard_rotation_vectors, log_errors, random_rotation_vectors
 
 PEERS = ("scipy", "modern_robotics", "pytransform3d", "transforms3d", "spatialmath")
 DISTRIBUTIONS = {"scipy": "scipy", "modern_robotics": "modern_robotics", "pytransform3d": "pytransform3d",

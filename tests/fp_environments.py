@@ -28,7 +28,7 @@ import sys
 import time
 from pathlib import Path
 
-from run_record import machine_header, summary_line
+from tests.support.run_record import machine_header, summary_line
 
 ROOT = Path(__file__).resolve().parent.parent
 RECORD = ROOT / "tests" / "fp_environments.md"
@@ -47,18 +47,18 @@ ENVIRONMENTS = {
 
 #: The tests whose outcome rests on floating-point results.
 NUMERIC = [
-    "tests/floating.py",
-    "tests/test_rigidbody_unit.py",
-    "tests/test_rigidbody_properties.py",
-    "tests/test_rigidbody_accuracy.py",
-    "tests/test_rigidbody_paths.py",
-    "tests/test_rigidbody_errors.py",
-    "tests/test_rigidbody_peers.py",
-    "tests/test_rigidbody_integration.py",
-    "tests/test_rigidbody_symbolic.py",
-    "tests/test_notation.py",
-    "tests/test_grading_exercises.py",
-    "tests/test_grading_naive.py",
+    "tests/support/floating.py",
+    "tests/rigidbody/test_rigidbody_unit.py",
+    "tests/rigidbody/test_rigidbody_properties.py",
+    "tests/rigidbody/test_rigidbody_accuracy.py",
+    "tests/rigidbody/test_rigidbody_paths.py",
+    "tests/rigidbody/test_rigidbody_errors.py",
+    "tests/rigidbody/test_rigidbody_peers.py",
+    "tests/rigidbody/test_rigidbody_integration.py",
+    "tests/rigidbody/test_rigidbody_symbolic.py",
+    "tests/book/test_notation.py",
+    "tests/grading/test_grading_exercises.py",
+    "tests/grading/test_grading_naive.py",
     "lib",
     "chapters",
     "solutions",

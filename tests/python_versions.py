@@ -14,11 +14,11 @@ import sys
 import tempfile
 from pathlib import Path
 
-from run_record import machine_header
+from tests.support.run_record import machine_header
 
 ROOT = Path(__file__).resolve().parent.parent
 RECORD = ROOT / "tests" / "python_versions.md"
-TESTS = ["tests/test_rigidbody_unit.py", "tests/test_rigidbody_properties.py", "tests/test_rigidbody_errors.py", "lib"]
+TESTS = ["tests/rigidbody/test_rigidbody_unit.py", "tests/rigidbody/test_rigidbody_properties.py", "tests/rigidbody/test_rigidbody_errors.py", "lib"]
 
 
 def default_pythons():

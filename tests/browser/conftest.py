@@ -17,8 +17,8 @@ from pathlib import Path
 
 import pytest
 
-from tests.book import HTML as BOOK
-from tests.book import ROOT, toc_documents
+from tests.support.book import HTML as BOOK
+from tests.support.book import ROOT, toc_documents
 
 ARTIFACTS = ROOT / "artifacts" / "screenshots"
 CHROMIUM = Path("/usr/bin/chromium")

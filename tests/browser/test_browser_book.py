@@ -19,7 +19,7 @@ from selenium.webdriver.support import expected_conditions
 from selenium.webdriver.support.ui import WebDriverWait
 
 from grading.equations import LOCAL_BOOK
-from tests.book import CONFIG, HTML, PDF, PDF_NAME
+from tests.support.book import CONFIG, HTML, PDF, PDF_NAME
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -14,12 +14,12 @@ import pytest
 from selenium.webdriver.common.by import By
 from selenium_axe_python import Axe
 
-from tests.book import ROOT
 from tests.browser.conftest import IMAGES, drain_logs
+from tests.support.book import ROOT
 
 EXERCISE = "ex02-angular-velocity"
 SUBMISSIONS = {"master.ipynb": ROOT / "solutions" / f"{EXERCISE}.ipynb",
-               **{name: ROOT / "tests" / "grading_corpus" / name for name in ("honest.ipynb", "renamed.ipynb", "syntax_error.ipynb")}}
+               **{name: ROOT / "tests" / "grading" / "corpus" / name for name in ("honest.ipynb", "renamed.ipynb", "syntax_error.ipynb")}}
 
 
 @pytest.fixture(scope="module")

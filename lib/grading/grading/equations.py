@@ -1,0 +1,84 @@
+"""The book's equation numbers, for the exercises' references: a master writes {eq}`eq-rodrigues`,
+the generated exercise reads "[equation (4.10)](.../chapters/04-exponential-coordinates.html#equation-eq-rodrigues)".
+
+A chapter's number is its place among the numbered chapters of ``_toc.yml``; an equation's is its
+place among the chapter's labelled display equations (``$$ ... $$ (eq-name)``), as Sphinx numbers
+them (``numfig`` with ``math_numfig``). ``tests/grading/test_grading_exercises.py`` holds these numbers to
+the built HTML book's. Links go to the book at ``html.baseurl`` of ``_config.yml`` when it is set
+(the published book), else to the HTML built in the repository (``_build/html``, as a notebook in
+``exercises/`` sees it).
+
+>>> "[equation (4." in link_equations("see {eq}`eq-rodrigues`", numbering())
+True
+"""
+
+import functools
+import re
+
+from .paths import REPO
+
+#: How a master refers to an equation (MyST's own role).
+REFERENCE = re.compile(r"\{eq\}`([^`]+)`")
+
+#: A labelled display equation of a chapter: ``$$ ... $$ (eq-name)``.
+DISPLAY_LABEL = re.compile(r"^[ \t]*\$\$[ \t]*\(([^)\s]+)\)\s*$", re.MULTILINE)
+
+
+def numbered_chapters(toc=None):
+    """The documents of the numbered parts of ``_toc.yml``, in order (chapter 1 first)."""
+    import yaml
+
+    toc = toc or yaml.safe_load((REPO / "_toc.yml").read_text(encoding="utf-8"))
+    return [entry["file"] for part in toc.get("parts", []) if part.get("numbered") for entry in part.get("chapters", [])]
+
+
+@functools.cache
+def numbering():
+    """{label: (number "4.10", document "chapters/04-exponential-coordinates")} for every chapter's display equation."""
+    numbers = {}
+    for chapter, document in enumerate(numbered_chapters(), start=1):
+        text = (REPO / f"{document}.md").read_text(encoding="utf-8")
+        for k, label in enumerate(DISPLAY_LABEL.findall(text), start=1):
+            numbers[label] = (f"{chapter}.{k}", document)
+    return numbers
+
+
+#: The built book as a notebook in ``exercises/`` of a checkout reaches it (the HTML build points the
+#: copies it offers for download at its own address: ``_ext/exercise_downloads.py``).
+LOCAL_BOOK = "../_build/html"
+
+
+def book_url():
+    """Where the links point: the published book (html.baseurl), else the HTML built in the repository."""
+    import yaml
+
+    config = yaml.safe_load((REPO / "_config.yml").read_text(encoding="utf-8"))
+    base = ((config.get("html") or {}).get("baseurl") or "").rstrip("/")
+    return base or LOCAL_BOOK
+
+
+#: A label as code cells cite it, in a docstring: "(eq-rodrigues)".
+CODE_LABEL = re.compile(r"\beq-[A-Za-z0-9-]*[A-Za-z0-9]")
+
+
+def number_labels(code, numbers):
+    """``code`` with each label of a chapter's equation written as the book's number ("equation 4.10").
+
+    >>> number_labels("# Rodrigues (eq-rodrigues)", numbering())
+    '# Rodrigues (equation 4.10)'
+    """
+    return CODE_LABEL.sub(lambda m: f"equation {numbers[m.group(0)][0]}" if m.group(0) in numbers else m.group(0), code)
+
+
+def link_equations(markdown, numbers, base=None):
+    """``markdown`` with each {eq}`label` replaced by its numbered link; KeyError naming an unknown label."""
+    base = base or book_url()
+
+    def link(match):
+        label = match.group(1)
+        if label not in numbers:
+            raise KeyError(f"{{eq}}`{label}`: no chapter has a display equation labelled {label}")
+        number, document = numbers[label]
+        return f"[equation ({number})]({base}/{document}.html#equation-{label.lower()})"
+
+    return REFERENCE.sub(link, markdown)
