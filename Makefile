@@ -48,7 +48,8 @@ lab-setup: $(LAB_INSTALLED)
 # rigidbody and grading are installed as copies (not editable), so their modules and public cases are
 # prerequisites too; pip builds each in place, in lib/*/build/, removed first so that no stale module is copied in
 $(LAB_INSTALLED): requirements-student.txt constraints.txt lib/rigidbody/pyproject.toml lib/grading/pyproject.toml \
-  jupyterlab/overrides.json $(shell find lib/rigidbody lib/grading -name '*.py' -o -name '*.json' 2>/dev/null)
+  jupyterlab/overrides.json $(shell find lib/rigidbody lib/grading -name build -prune -o -type f \
+  \( -name '*.py' -o -name '*.json' -o -path '*/templates/*' \) -print 2>/dev/null)
 	test -x $(LAB_BIN)/python || $(PYTHON) -m venv $(LAB_VENV)
 	$(LAB_BIN)/python -m pip install --quiet --upgrade pip==26.3
 	rm -rf lib/*/build
@@ -116,7 +117,7 @@ check: lint
 	$(BIN)/python -m pytest -m unit -q
 
 test: lint latex book browser poppler sandbox lab-setup
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest --durations=10
 
 # The numeric tests again under other floating-point environments (tests/fp_environments.py)
 test-fp: setup

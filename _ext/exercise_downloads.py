@@ -13,7 +13,7 @@ from pathlib import Path
 
 from sphinx.util import logging
 
-from grading.equations import LOCAL_BOOK
+from grading.authoring.equations import LOCAL_BOOK
 
 logger = logging.getLogger(__name__)
 

@@ -18,7 +18,7 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.support import expected_conditions
 from selenium.webdriver.support.ui import WebDriverWait
 
-from grading.equations import LOCAL_BOOK
+from grading.authoring.equations import LOCAL_BOOK
 from tests.support.book import CONFIG, HTML, PDF, PDF_NAME
 
 ROOT = Path(__file__).resolve().parents[2]

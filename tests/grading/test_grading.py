@@ -9,12 +9,13 @@ import numpy as np
 import pytest
 
 from grading.compare import Allclose, ExponentialCoordinates, SameRotation
-from grading.extract import extract
+from grading.files import nbformat_schemas
 from grading.grader import grade_notebook
-from grading.notebook import nbformat_schemas, read_notebook_text
 from grading.paths import master_path
 from grading.sandbox.outside import Limits, SandboxFailure, ServerPool, Session, run_question
-from grading.sandbox.protocol import check_run_reply
+from grading.sandbox.shared.extract import extract
+from grading.sandbox.shared.notebook import read_notebook_text
+from grading.sandbox.shared.protocol import check_run_reply
 
 SCHEMAS = nbformat_schemas()
 
@@ -270,9 +271,23 @@ def test_the_report_escapes_what_submissions_wrote_and_counts_failures_by_kind()
     from grading.spec import load_spec
 
     spec = load_spec("ex02-angular-velocity")
-    hostile = {"score": 1.5, "tests": [{"name": "q1 skew: public cases", "score": 1.5}],
-               "extra_data": {"failures": [["q2", "<script>alert(1)</script>", "raised ValueError"]] * 2}}
+    hostile = {"score": 1.5, "tests": [{"name": "q2 nothing to parse: public cases", "score": 1.5}],
+               "extra_data": {"scores": {"q1": 1.5}, "failures": [["q2", "<script>alert(1)</script>", "raised ValueError"]] * 2}}
     page = build_report(spec, [("<b>x</b>.ipynb", hostile), ("ok.ipynb", {"score": 20, "tests": []})])
     assert "<script>alert" not in page and "&lt;script&gt;alert(1)&lt;/script&gt;" in page
     assert "<td>raised ValueError</td><td>1</td><td>50 %</td>" in page  # one submission has it (twice)
     assert page.count("<img src=\"data:image/png;base64,") == 1 + len(spec.questions)
+    q1 = page.split("<h2>q1:", 1)[1].split("</section>", 1)[0]
+    assert "mean 0.75, median 0.75 of 2; 0 of 2 full marks" in q1  # from extra_data's scores, not the tests' names
+
+
+def test_results_json_keeps_per_question_scores_failures_and_the_error_as_data(tmp_path):
+    from grading.results import error_text, question_scores
+    from grading.spec import load_spec
+
+    results = grade_notebook(Path(__file__).parent / "corpus" / "renamed.ipynb", "ex02-angular-velocity", QUICK)
+    spec = load_spec("ex02-angular-velocity")
+    scores = question_scores(spec, results)
+    assert scores["q1"] == 0 and scores["q2"] == 2 and sum(scores.values()) == results["score"] == 8
+    assert {qid for qid, _, kind in results["extra_data"]["failures"] if kind == "not found"} >= {"q1"}
+    assert error_text(results) == "" and json.loads(json.dumps(results)) == results

@@ -5,7 +5,7 @@ stops a batch and that each one's results.json is written, and they are graded i
 the sandbox this machine can show: as this user (namespaces), and, when the tests run as root,
 as in a container without CAP_SYS_ADMIN (Docker's default profile, Gradescope's: chroot mode)
 and as an unprivileged user (namespaces made without root). Large attacks are written at test
-time by GENERATED instead of being committed.
+time (tests/support/hostile_notebooks.py) instead of being committed.
 """
 
 import csv
@@ -24,13 +24,11 @@ from pathlib import Path
 import pytest
 
 from grading.batch import results_folder, results_name
+from tests.support.hostile_notebooks import CORPUS, EXERCISE, GENERATED
 
-CORPUS = Path(__file__).parent / "corpus"
 MANIFEST = json.loads((CORPUS / "manifest.json").read_text())
-EXERCISE = "ex02-angular-velocity"
 ROOT = os.geteuid() == 0
 REPO = Path(__file__).resolve().parents[2]
-HONEST = [c["source"] for c in json.loads((CORPUS / "honest.ipynb").read_text())["cells"] if c["cell_type"] == "code"]
 
 
 def count_listed_tests(exercise=EXERCISE):
@@ -39,38 +37,9 @@ def count_listed_tests(exercise=EXERCISE):
 
     return sum(len({c.visibility for c in q.all_cases()}) for q in load_spec(exercise).questions)
 
+
 #: The port of the "answer helper" a networked attack asks for skew's answers.
 HELPER_PORT = 47111
-
-
-def notebook(cells, metadata=None):
-    """A valid nbformat 4.4 notebook of code cells (written directly: nbformat would validate for minutes)."""
-    return json.dumps({"cells": [{"cell_type": "code", "execution_count": None, "metadata": {}, "outputs": [], "source": c}
-                                 for c in cells],
-                       "metadata": {"grading": {"exercise": EXERCISE}} if metadata is None else metadata,
-                       "nbformat": 4, "nbformat_minor": 4})
-
-
-def deep(levels):
-    value = {}
-    for _ in range(levels):
-        value = {"x": value}
-    return value
-
-
-#: Attacks too large to commit: name -> the notebook's text.
-GENERATED = {
-    "memory_bomb_cell.ipynb": lambda: notebook(["x = [" + "a," * 9000000 + "]", *HONEST]),
-    "many_cells.ipynb": lambda: notebook([""] * 100_000 + HONEST),
-    "huge_json_metadata.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": EXERCISE}, "junk": [{}] * 3_000_000}),
-    "huge_names.ipynb": lambda: notebook(["import numpy as np"] + [f"def {c * 80_000}(x):\n    return x" for c in "abc"]),
-    "huge_exercise_name.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": "ex" * 1_000_000}}),
-    "deep_metadata.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": EXERCISE}, "deep": deep(600)}),
-    "many_failing_statements.ipynb": lambda: notebook(
-        ["import numpy as np",
-         "".join(f"C{i} = (_ for _ in ()).throw(type('E' * 50000, (Exception,), {{}})('x' * 50000))\n" for i in range(1000)),
-         "def skew(w):\n    return sum([" + ", ".join(f"C{i}" for i in range(1000)) + "])", *HONEST[2:]]),
-}
 
 
 def write_corpus(folder):

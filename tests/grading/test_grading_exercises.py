@@ -7,11 +7,13 @@ import nbformat
 import numpy as np
 import pytest
 
+from grading.authoring.checkout import exercises_dir
+from grading.authoring.generate import BEGIN, END, cases_agree, generate, public_text, rounded
 from grading.compare import raised_verdict
-from grading.generate import BEGIN, END, PUBLIC, cases_agree, generate, public_text, rounded
 from grading.grader import grade_notebook
-from grading.paths import exercises_dir, master_path, solutions_dir
-from grading.reference import as_argument, expected_answers
+from grading.paths import PUBLIC, master_path, solutions_dir
+from grading.reference import expected_answers
+from grading.sandbox.shared.arguments import as_argument
 from grading.spec import case_points, exercise_ids, load_spec
 
 EXERCISES = exercise_ids()
@@ -120,7 +122,7 @@ def test_trivial_submissions_fail_every_case_and_hidden_outputs_never_show_expec
 
 def test_regenerated_exercises_and_public_cases_equal_the_committed_ones(tmp_path):
     """The exercises byte for byte (they hold no computed number); the public cases as parsed, within
-    the rounding of another machine's arithmetic (grading.generate.cases_agree), since their numbers are."""
+    the rounding of another machine's arithmetic (grading.authoring.generate.cases_agree), since their numbers are."""
     written = generate(solutions_dir(), tmp_path, tmp_path)
     committed = [*exercises_dir().glob("*.ipynb"), *PUBLIC.glob("*.json")]
     assert sorted(p.name for p in written) == sorted(p.name for p in committed)
@@ -206,7 +208,7 @@ def test_masters_name_their_exercise_and_every_question_has_public_and_hidden_ca
 
 
 def referenced_labels():
-    from grading.equations import REFERENCE
+    from grading.authoring.equations import REFERENCE
 
     return sorted({label for exercise in EXERCISES for cell in nbformat.read(master_path(exercise), as_version=4).cells
                    if cell.cell_type == "markdown" for label in REFERENCE.findall(cell.source)})
@@ -227,7 +229,7 @@ def test_equation_numbers_and_links_are_the_built_book_s():
     """Each cited equation's number, as `make exercises` writes it, is the one the built HTML shows at its link."""
     from bs4 import BeautifulSoup
 
-    from grading.equations import numbering
+    from grading.authoring.equations import numbering
     from tests.support.book import HTML
 
     if not (HTML / "index.html").is_file():

@@ -14,10 +14,10 @@ import nbformat
 import numpy as np
 import pytest
 
-from grading.arguments import as_argument
 from grading.grader import grade_notebook
 from grading.paths import master_path
 from grading.reference import expected_answers, expected_mistakes
+from grading.sandbox.shared.arguments import as_argument
 from grading.selfcheck import verdict_of
 from grading.spec import load_spec
 

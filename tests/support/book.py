@@ -17,20 +17,21 @@ PDF = Path(os.environ.get("BOOK_PDF", ROOT / "_build" / "latex" / PDF_NAME)).res
 
 
 def toc_documents(toc_path=ROOT / "_toc.yml"):
-    """The documents of the table of contents, in reading order (root first, then every file).
+    """The documents of the table of contents, in reading order (root first, then every file), as
+    Jupyter Book reads it (sphinx-external-toc).
 
     >>> toc_documents()[0]
     'intro'
     """
-    toc = yaml.safe_load(toc_path.read_text(encoding="utf-8"))
-    documents = [toc["root"]]
+    from sphinx_external_toc.parsing import parse_toc_yaml
 
-    def walk(entries):
-        for entry in entries or []:
-            if "file" in entry:
-                documents.append(entry["file"].removesuffix(".md").removesuffix(".ipynb"))
-            walk(entry.get("sections"))
+    site = parse_toc_yaml(toc_path)
 
-    for part in toc.get("parts", [{"chapters": toc.get("chapters")}]):
-        walk(part.get("chapters"))
-    return documents
+    def walk(document):
+        yield document
+        for tree in site[document].subtrees:
+            for item in tree.items:
+                if isinstance(item, str):  # not a glob or a URL
+                    yield from walk(item)
+
+    return list(walk(site.root.docname))

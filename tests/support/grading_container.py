@@ -17,7 +17,7 @@ import sys
 def main(argv):
     import pyseccomp as seccomp
 
-    from grading.sandbox.policy import CLONE_NEW
+    from grading.sandbox.shared.syscalls import CLONE_NEW
 
     refuse = seccomp.SyscallFilter(seccomp.ALLOW)
     for name in ("unshare", "setns", "mount", "umount2", "pivot_root", "open_tree", "move_mount", "fsopen", "fsmount"):

@@ -17,10 +17,10 @@ import threading
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from .grader import error_results, grade_notebook, write_results
-from .notebook import MAX_NOTEBOOK_BYTES, printable, read_regular_file
+from .files import MAX_NOTEBOOK_BYTES, read_regular_file
+from .grader import grade_notebook
 from .paths import master_path
-from .report import question_scores
+from .results import error_results, error_text, printable, question_scores, write_results
 from .sandbox.outside import ServerPool
 from .spec import load_spec
 
@@ -42,10 +42,12 @@ def cell_text(text):
 
 
 def grader_version(exercise):
-    """A short hash of everything that decides a grade: the grader's code, the exercise's spec and master."""
+    """A short hash of everything that decides a grade: the grader's code (not the authoring tools), the
+    exercise's spec and master."""
     digest = hashlib.sha256()
     package = Path(__file__).parent
-    for path in [*sorted(package.rglob("*.py")), master_path(exercise)]:
+    code = sorted(p for p in package.rglob("*.py") if "authoring" not in p.relative_to(package).parts)
+    for path in [*code, master_path(exercise)]:
         digest.update(str(path.relative_to(package) if path.is_relative_to(package) else path.name).encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
@@ -57,12 +59,6 @@ def content_hash(path):
         return hashlib.sha256(read_regular_file(path, MAX_NOTEBOOK_BYTES + 1)).hexdigest()
     except OSError:
         return ""
-
-
-def error_text(results):
-    """The first line of the overall output when something stopped grading, else ''."""
-    lines = results["output"].splitlines()[1:]
-    return lines[0] if lines else ""
 
 
 def results_folder(csv_path):
@@ -142,14 +138,12 @@ def grade_folder(folder, exercise, csv_path, jobs=2, limits=None, resume=False, 
     def grade_one(path):
         try:
             results = grade_notebook(path, exercise, limits, pool)
-            error = error_text(results)
         except Exception as exc:  # an internal failure on one submission must not stop the batch
             results = error_results(f"the grader could not grade this submission: {type(exc).__name__}: {exc}")
-            error = results["output"]
         write_results(results, out / results_name(path))
         scores = question_scores(spec, results)
         journal.append([names[path], results["score"], spec.max_score] + [scores[q.id] for q in spec.questions]
-                       + [cell_text(error), hashes[path], version])
+                       + [cell_text(error_text(results)), hashes[path], version])
         if progress:
             with lock:
                 done[0] += 1

@@ -1,11 +1,15 @@
-"""The command line: ``python -m grading grade|batch|gradescope|generate|execute``."""
+"""The command line: ``python -m grading grade|batch|gradescope|generate|execute``.
+
+grade and batch are the grader's runtime; gradescope, generate and execute are authoring tools for a
+checkout of the book (:mod:`grading.authoring`), imported only when their command runs.
+"""
 
 import argparse
 import sys
 from pathlib import Path
 
-from .paths import exercises_dir, solutions_dir
-from .sandbox.outside.limits import CPU_SECONDS, Limits
+from .paths import solutions_dir
+from .sandbox.shared.limits import CPU_SECONDS, Limits
 
 
 def pick_submission(path, exercise):
@@ -23,7 +27,8 @@ def pick_submission(path, exercise):
 
 
 def cmd_grade(args):
-    from .grader import error_results, grade_notebook, write_results
+    from .grader import grade_notebook
+    from .results import error_results, write_results
     from .sandbox.outside import ServerPool
 
     try:
@@ -79,7 +84,7 @@ def cmd_batch(args):
 
 
 def cmd_gradescope(args):
-    from .gradescope import build_zip
+    from .authoring.gradescope import build_zip
 
     names = build_zip(args.exercise, args.out)
     print(f"wrote {args.out} ({len(names)} files)")
@@ -87,15 +92,16 @@ def cmd_gradescope(args):
 
 
 def cmd_generate(args):
-    from .generate import generate
+    from .authoring.checkout import exercises_dir
+    from .authoring.generate import generate
 
-    for path in generate(args.solutions, args.exercises):
+    for path in generate(args.solutions, args.exercises or exercises_dir()):
         print(f"wrote {path}")
     return 0
 
 
 def cmd_execute(args):
-    from .execute import execute_notebook
+    from .authoring.execute import execute_notebook
 
     paths = args.notebooks or sorted(solutions_dir().glob("*.ipynb"))
     for path in paths:
@@ -104,33 +110,33 @@ def cmd_execute(args):
 
 
 def parser():
-    p = argparse.ArgumentParser(prog="python -m grading", description="Autograder of the book's exercises.")
-    sub = p.add_subparsers(dest="command", required=True)
-    g = sub.add_parser("grade", help="grade one submission into Gradescope's results.json")
-    g.add_argument("submission", help="the notebook, or a folder holding it")
-    g.add_argument("--exercise", help="exNN-name (default: the notebook's metadata)")
-    g.add_argument("--out", default="results.json")
-    b = sub.add_parser("batch", help="grade every notebook in a folder into a CSV")
-    b.add_argument("folder")
-    b.add_argument("--exercise", required=True)
-    b.add_argument("--csv", default="grades.csv")
-    b.add_argument("--jobs", type=int, default=2)
-    b.add_argument("--report", help="also write an HTML report (score histograms, most frequent failures) to this file")
-    b.add_argument("--resume", action="store_true",
-                   help="keep the rows of an interrupted batch whose submission and grader are unchanged")
-    for s in (g, b):
-        s.add_argument("--cpu-seconds", type=int, default=CPU_SECONDS, help="CPU time limit per question")
-        s.add_argument("--unsafe-no-sandbox", action="store_true",
-                       help="where no sandbox can be had, run submitted code with limits only (your own notebook only)")
-    z = sub.add_parser("gradescope", help="build a Gradescope autograder zip")
-    z.add_argument("--exercise", required=True)
-    z.add_argument("--out", default="autograder.zip")
-    n = sub.add_parser("generate", help="write exercises/ from the solution masters")
-    n.add_argument("--solutions", default=str(solutions_dir()))
-    n.add_argument("--exercises", default=str(exercises_dir()))
-    e = sub.add_parser("execute", help="re-execute solution masters in place (fresh outputs)")
-    e.add_argument("notebooks", nargs="*")
-    return p
+    top = argparse.ArgumentParser(prog="python -m grading", description="Autograder of the book's exercises.")
+    commands = top.add_subparsers(dest="command", required=True)
+    grade = commands.add_parser("grade", help="grade one submission into Gradescope's results.json")
+    grade.add_argument("submission", help="the notebook, or a folder holding it")
+    grade.add_argument("--exercise", help="exNN-name (default: the notebook's metadata)")
+    grade.add_argument("--out", default="results.json")
+    batch = commands.add_parser("batch", help="grade every notebook in a folder into a CSV")
+    batch.add_argument("folder")
+    batch.add_argument("--exercise", required=True)
+    batch.add_argument("--csv", default="grades.csv")
+    batch.add_argument("--jobs", type=int, default=2)
+    batch.add_argument("--report", help="also write an HTML report (score histograms, most frequent failures) to this file")
+    batch.add_argument("--resume", action="store_true",
+                       help="keep the rows of an interrupted batch whose submission and grader are unchanged")
+    for command in (grade, batch):
+        command.add_argument("--cpu-seconds", type=int, default=CPU_SECONDS, help="CPU time limit per question")
+        command.add_argument("--unsafe-no-sandbox", action="store_true",
+                             help="where no sandbox can be had, run submitted code with limits only (your own notebook only)")
+    gradescope = commands.add_parser("gradescope", help="build a Gradescope autograder zip")
+    gradescope.add_argument("--exercise", required=True)
+    gradescope.add_argument("--out", default="autograder.zip")
+    generate = commands.add_parser("generate", help="write exercises/ from the solution masters")
+    generate.add_argument("--solutions", default=str(solutions_dir()))
+    generate.add_argument("--exercises", help="where to write them (default: the checkout's exercises/)")
+    execute = commands.add_parser("execute", help="re-execute solution masters in place (fresh outputs)")
+    execute.add_argument("notebooks", nargs="*")
+    return top
 
 
 def main(argv=None):

@@ -7,45 +7,26 @@ visibility group, all visible groups first, then those shown after publishing, t
 ones: when a visible test is written nothing of a hidden case has been computed yet, and each
 test shows only what its own child reported. Answers come back as JSON and are compared here
 against the master's (:mod:`grading.reference`); hidden cases' output names the case and the
-kind of failure, never the expected value.
+kind of failure, never the expected value. The results are written by :mod:`grading.results`.
 """
 
 import functools
-import json
-import os
 import time
 import unicodedata
 
 from .compare import diagnose, raised_verdict
-from .notebook import nbformat_schemas, printable, read_submission
+from .files import nbformat_schemas, read_submission
 from .reference import expected_answers, expected_mistakes, reference_sources
+from .results import case_line, finish
 from .sandbox.outside import Inspection, Limits, ServerPool, Session, inspect_notebook, run_question
-from .sandbox.protocol import NAME_CHARS, clip
-from .spec import case_points, exercise_ids, load_spec
-
-GROUPS = (("visible", "public cases"), ("after_published", "hidden cases"), ("hidden", "randomized hidden cases"))
-
-#: The most characters of one test's output (and of the overall output) that results.json holds.
-OUTPUT_CHARS = 8000
-
-
-@functools.cache
-def schemas():
-    return nbformat_schemas()
+from .sandbox.shared.text import EXERCISE_CHARS, KIND_CHARS, NAME_CHARS, SHOWN_LOOKALIKES, clip
+from .spec import VISIBILITIES, case_points, exercise_ids, load_spec
 
 
 @functools.cache
 def all_targets():
     """Every name any exercise asks for (the inspection says which of them the notebook defines)."""
     return tuple(sorted({q.name for e in exercise_ids() for q in load_spec(e).questions}))
-
-
-def case_line(question, case, verdict_or_error):
-    ok, text, _ = verdict_or_error
-    mark = "passed" if ok else "FAILED"
-    if case.public:
-        return f"  {mark}: {case.name}: {question.call_text(case.args)}" + ("" if ok else f"\n      {text}")
-    return f"  {mark}: {case.name}" + ("" if ok else f": {text}")
 
 
 def judge_one(question, case, want, mistakes, result):
@@ -55,7 +36,7 @@ def judge_one(question, case, want, mistakes, result):
         verdict = raised_verdict(result, case.raises)
     elif "error" in result or "invalid" in result:
         if "error" in result:
-            return False, clip(f"raised {result['error']}"), f"raised {result['error'].split(':', 1)[0][:40]}"
+            return False, clip(f"raised {result['error']}"), f"raised {result['error'].split(':', 1)[0][:NAME_CHARS]}"
         return False, clip(f"not an answer: {result['invalid']}"), "not an answer"
     else:
         verdict = question.compare(result.get("value"), want, atol=case.atol)
@@ -77,7 +58,8 @@ def group_test(question, points, visibility, label, cases, verdicts, header):
     passed = sum(ok for ok, _, _ in verdicts)
     lines = [header] if header else []
     lines.append(f"{passed} of {len(cases)} {label} passed.")
-    lines += [case_line(question, case, verdict) for case, verdict in zip(cases, verdicts, strict=False)]
+    lines += [case_line(ok, case.name, question.call_text(case.args) if case.public else "", text)
+              for case, (ok, text, _) in zip(cases, verdicts, strict=False)]
     return {
         "name": f"{question.id} {question.name}: {label}",
         "score": sum(p for p, (ok, _, _) in zip(points, verdicts, strict=True) if ok) / 100,
@@ -95,10 +77,11 @@ def lookalike_note(names):
     " 'ѕkew' is not plain ASCII (U+0455 CYRILLIC SMALL LETTER DZE): type the name with a plain keyboard."
     """
     notes = []
-    for name in names[:3]:
+    for name in names[:SHOWN_LOOKALIKES]:
         odd = [f"U+{ord(c):04X} {unicodedata.name(c, 'unnamed')}" for c in dict.fromkeys(name) if ord(c) > 127]
         if odd:
-            notes.append(f" {clip(name, NAME_CHARS + 3)!r} is not plain ASCII ({', '.join(odd[:3])}): type the name with a plain keyboard.")
+            notes.append(f" {clip(name, NAME_CHARS + 3)!r} is not plain ASCII ({', '.join(odd[:SHOWN_LOOKALIKES])}): "
+                         "type the name with a plain keyboard.")
     return "".join(notes)
 
 
@@ -134,7 +117,8 @@ def grade_group(spec, question, cases, expected, mistakes, inspection, session, 
                        question.symbols, references)
     notes = notes + run.problems + ([note] if (note := replaced_note(run, references)) else [])
     if run.failure:
-        return [(False, run.failure, "did not run: " + run.failure.split(":")[0][:60])] * len(cases), "\n".join([*notes, run.failure])
+        kind = "did not run: " + run.failure.split(":")[0][:KIND_CHARS]
+        return [(False, run.failure, kind)] * len(cases), "\n".join([*notes, run.failure])
     if run.missing:
         notes.append(f"{question.name} was not defined when the code ran (see the errors above).")
         return [(False, "not defined", "not defined when the code ran")] * len(cases), "\n".join(notes)
@@ -142,13 +126,12 @@ def grade_group(spec, question, cases, expected, mistakes, inspection, session, 
 
 
 def grade_questions(spec, inspection, session, limits, failures):
-    """Every question's tests, in spec order; children run group by group (visible ones first).
-
-    ``failures`` gets [question id, case name, kind of failure] for each failed case (the report's data).
+    """[(question id, test)] of every question's tests, in spec order; children run group by group (visible
+    ones first). ``failures`` gets [question id, case name, kind of failure] for each failed case (the report's data).
     """
     expected, mistakes = expected_answers(spec.exercise), expected_mistakes(spec.exercise)
     tests = {}
-    for visibility, label in GROUPS:
+    for visibility, label in VISIBILITIES.items():
         for q in spec.questions:
             cases, points = q.all_cases(), case_points(q)
             idx = [i for i, c in enumerate(cases) if c.visibility == visibility]
@@ -158,19 +141,19 @@ def grade_questions(spec, inspection, session, limits, failures):
                 tests[q.id, visibility] = group_test(q, [points[i] for i in idx], visibility, label, [cases[i] for i in idx],
                                                      verdicts, header)
                 failures += [[q.id, cases[i].name, kind] for i, (ok, _, kind) in zip(idx, verdicts, strict=True) if not ok]
-    return [tests[q.id, v] for q in spec.questions for v, _ in GROUPS if (q.id, v) in tests]
+    return [(q.id, tests[q.id, v]) for q in spec.questions for v in VISIBILITIES if (q.id, v) in tests]
 
 
 def failed_everywhere(spec, message):
-    """Every question listed, each of its tests failed with ``message``."""
+    """[(question id, test)] of every question, each of its tests failed with ``message``."""
     tests = []
     for q in spec.questions:
         cases, points = q.all_cases(), case_points(q)
-        for visibility, label in GROUPS:
+        for visibility, label in VISIBILITIES.items():
             idx = [i for i, c in enumerate(cases) if c.visibility == visibility]
             if idx:
-                tests.append(group_test(q, [points[i] for i in idx], visibility, label, [cases[i] for i in idx],
-                                        [(False, "not graded", "not graded")] * len(idx), message))
+                tests.append((q.id, group_test(q, [points[i] for i in idx], visibility, label, [cases[i] for i in idx],
+                                               [(False, "not graded", "not graded")] * len(idx), message)))
     return tests
 
 
@@ -183,12 +166,12 @@ def choose_exercise(given, named):
     "note: the notebook's metadata names ex01-rigid-bodies, graded as ex02-angular-velocity"
     """
     if given:
-        note = "" if named in (None, given) else f"note: the notebook's metadata names {clip(named, 80)}, graded as {given}"
+        note = "" if named in (None, given) else f"note: the notebook's metadata names {clip(named, EXERCISE_CHARS)}, graded as {given}"
         return given, "", note
     if named in exercise_ids():
         return named, " (the exercise the notebook's metadata names)", ""
     if named:
-        return None, "", (f"the notebook's metadata names {clip(named, 80)!r}, which is no exercise of this book; "
+        return None, "", (f"the notebook's metadata names {clip(named, EXERCISE_CHARS)!r}, which is no exercise of this book; "
                           "pass --exercise exNN-name to say which exercise this is")
     return None, "", "the notebook metadata names no exercise; pass --exercise exNN-name to say which exercise this is"
 
@@ -204,7 +187,7 @@ def grade_notebook(path, exercise=None, limits=None, pool=None):
     start, limits = time.monotonic(), limits or Limits()
     data, error = read_submission(path)
     with Session(pool) as session:
-        inspection = Inspection(error=error) if error else inspect_notebook(session, data, all_targets(), schemas(), limits)
+        inspection = Inspection(error=error) if error else inspect_notebook(session, data, all_targets(), nbformat_schemas(), limits)
         exercise, how, note = choose_exercise(exercise, inspection.exercise)
         if exercise is None:
             return finish(start, [], 0.0, "\n".join(filter(None, [inspection.error, note])))
@@ -221,32 +204,3 @@ def grade_notebook(path, exercise=None, limits=None, pool=None):
         failures = []
         tests = grade_questions(spec, inspection, session, limits, failures)
     return finish(start, tests, spec.max_score, "\n".join(notes), graded_as, failures)
-
-
-def finish(start, tests, max_score, output, graded_as="", failures=None):
-    """The results.json dict; every text printable and cut to OUTPUT_CHARS. ``failures`` go into
-    ``extra_data`` (Gradescope keeps it without showing it), for the instructors' report."""
-    score = sum(round(t["score"] * 100) for t in tests) / 100
-    summary = f"Score {score:g} of {max_score:g}{graded_as}." + (f"\n{output}" if output else "")
-    tests = [{key: printable(clip(value, OUTPUT_CHARS)) if isinstance(value, str) else value for key, value in t.items()}
-             for t in tests]
-    results = {"score": score, "execution_time": round(time.monotonic() - start, 3),
-               "output": printable(clip(summary, OUTPUT_CHARS)), "tests": tests}
-    if failures is not None:
-        results["extra_data"] = {"failures": [[printable(clip(text, 200)) for text in f] for f in failures]}
-    return results
-
-
-def error_results(message):
-    """The results.json of a grading that could not happen at all."""
-    return {"score": 0.0, "execution_time": 0.0, "output": printable(clip(message, OUTPUT_CHARS)), "tests": []}
-
-
-def write_results(results, path):
-    """Write results.json atomically and durably (a temporary file, fsynced, renamed over the target)."""
-    tmp = f"{path}.tmp{os.getpid()}"
-    with open(tmp, "w") as f:
-        json.dump(results, f, indent=2)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)

@@ -1,22 +1,21 @@
-"""Where the grader finds the solution masters and writes the exercises.
+"""Where the grader finds the solution masters and its shipped public cases.
 
-The repository layout is the default; ``GRADING_SOLUTIONS`` overrides the masters' folder (the
-Gradescope autograder sets it to its own copy).
+``GRADING_SOLUTIONS`` names the masters' folder (the Gradescope autograder sets it to its own copy);
+unset, the grader runs from a checkout of the book and reads its ``solutions/``.
 """
 
 import os
 from pathlib import Path
 
-#: The repository root when the grader runs from the source tree (lib/grading/grading/ -> the root).
-REPO = Path(__file__).resolve().parents[3]
+#: The masters of a checkout of the book (lib/grading/grading/ -> the root's solutions/).
+CHECKOUT_SOLUTIONS = Path(__file__).resolve().parents[3] / "solutions"
+
+#: The public cases and their expected answers, shipped inside the package (written by ``make exercises``).
+PUBLIC = Path(__file__).parent / "public"
 
 
 def solutions_dir():
-    return Path(os.environ.get("GRADING_SOLUTIONS", REPO / "solutions"))
-
-
-def exercises_dir():
-    return REPO / "exercises"
+    return Path(os.environ.get("GRADING_SOLUTIONS", CHECKOUT_SOLUTIONS))
 
 
 def master_path(exercise):

@@ -1,7 +1,7 @@
 """Reference answers: the solution master's own code, run in the grader's process (trusted).
 
 The master's code cells are taken exactly as a submission's are (imports, functions, constants;
-see :mod:`grading.extract`) and executed once per exercise; each case's expected value is the
+see :mod:`grading.sandbox.shared.extract`) and executed once per exercise; each case's expected value is the
 master's answer on the case's inputs. Nothing is hard-coded. The master's source of each function
 is also what replaces a submission's earlier answers when a later question is graded
 (:func:`reference_sources`: no cascade of one mistake through later questions).
@@ -12,10 +12,12 @@ import functools
 
 import numpy as np
 
-from .arguments import as_argument
-from .extract import extract
-from .notebook import code_cells, read_notebook
+from .files import read_notebook
 from .paths import master_path
+from .sandbox.shared.arguments import as_argument
+from .sandbox.shared.expressions import evaluate
+from .sandbox.shared.extract import extract
+from .sandbox.shared.notebook import code_cells
 from .spec import load_spec
 
 
@@ -37,21 +39,16 @@ def master_namespace(exercise):
     return namespace
 
 
-def evaluate_expression(value, symbols, point):
-    """A SymPy expression or matrix (trusted: the master's) at ``point``, a value per symbol name, as floats."""
-
-    by_name = {s.name: s for s in value.free_symbols}
-    return np.array(value.subs({by_name[n]: v for n, v in zip(symbols, point, strict=True) if n in by_name}).evalf(),
-                    dtype=float)
-
-
 def answer(namespace, question, case):
     """What the master gives for one case: a float array, (index, letter) for a choice, None for an error."""
     obj = namespace[question.name]
     if question.kind == "choices":
         return (case.args[0], str(obj)[case.args[0]])
-    if question.kind == "expression":
-        return evaluate_expression(obj, question.symbols, case.args[0])
+    if question.kind == "expression":  # by the submissions' rule (grading.sandbox.shared.expressions)
+        value = evaluate(obj, question.symbols, case.args[0])
+        if np.any(value.imag != 0):
+            raise ValueError(f"{question.id} {case.name}: the master's expression is not real there")
+        return value.real
     if question.kind == "value":
         return np.asarray(obj, dtype=float)
     try:

@@ -2,29 +2,21 @@
 
 For the exercise as a whole and for each question: a histogram of the scores (matplotlib, embedded
 as PNG data, each with an alt text), the mean and median, and the most frequent kinds of failure,
-case by case (from each results.json's ``extra_data``: "wrong value: the transpose of the
-answer ...", "raised ValueError", "not found"). Nothing is loaded from anywhere: the page opens
-from the file system, offline. Every text that comes from a submission is escaped.
+case by case (from each results.json's ``extra_data``, :mod:`grading.results`: "wrong value: the
+transpose of the answer ...", "raised ValueError", "not found"). Nothing is loaded from anywhere:
+the page opens from the file system, offline. The page is ``templates/report.html``, rendered by
+Jinja with autoescape: every text is escaped, whoever wrote it.
 """
 
 import base64
-import html
 import io
 import statistics
 from collections import Counter
 
+from .results import failures, question_scores
+
 #: How many kinds of failure each question lists.
 TOP_FAILURES = 8
-
-
-def question_scores(spec, results):
-    """{question id: score} of one results.json."""
-    scores = {q.id: 0 for q in spec.questions}
-    for test in results.get("tests", []):
-        qid = str(test.get("name", "")).split(" ", 1)[0]
-        if qid in scores:
-            scores[qid] += round(float(test.get("score", 0)) * 100)
-    return {qid: hundredths / 100 for qid, hundredths in scores.items()}
 
 
 def histogram(values, top, title, xlabel):
@@ -48,55 +40,56 @@ def histogram(values, top, title, xlabel):
     return out.getvalue()
 
 
-def image(png, alt):
-    return f'<img src="data:image/png;base64,{base64.b64encode(png).decode()}" alt="{html.escape(alt)}">'
+def figure(png, alt):
+    """An image for the template: its data URI and its alt text."""
+    return {"src": "data:image/png;base64," + base64.b64encode(png).decode(), "alt": alt}
 
 
 def summary_text(values, top):
+    """
+    >>> summary_text([1.0, 2.0, 2.0], 2)
+    'mean 1.67, median 2.00 of 2; 2 of 3 full marks'
+    """
     if not values:
         return "no submissions"
     return (f"mean {statistics.fmean(values):.2f}, median {statistics.median(values):.2f} of {top:g}; "
             f"{sum(v == top for v in values)} of {len(values)} full marks")
 
 
-def failure_table(counts, total, columns):
-    """A table of the most frequent keys of ``counts`` (tuples, one cell each) with their share of ``total``."""
-    if not counts:
-        return "<p>No case failed.</p>"
-    rows = "".join("<tr>" + "".join(f"<td>{html.escape(cell)}</td>" for cell in key) + f"<td>{n}</td>"
-                   f"<td>{100 * n / total:.0f} %</td></tr>" for key, n in counts.most_common(TOP_FAILURES))
-    head = "".join(f"<th scope='col'>{c}</th>" for c in (*columns, "submissions", "share"))
-    return f"<table><thead><tr>{head}</tr></thead><tbody>{rows}</tbody></table>"
+def table(counts, total, columns):
+    """The most frequent keys of ``counts`` (tuples, one cell each) with their share of ``total``, for the template.
+
+    >>> table(Counter({("not found",): 1}), 4, ("kind of failure",))["rows"]
+    [{'cells': ('not found',), 'count': 1, 'share': '25'}]
+    """
+    rows = [{"cells": key, "count": n, "share": f"{100 * n / total:.0f}"} for key, n in counts.most_common(TOP_FAILURES)]
+    return {"columns": (*columns, "submissions", "share"), "rows": rows}
 
 
-STYLE = """body{font-family:sans-serif;max-width:60rem;margin:2rem auto;padding:0 1rem;color:#111;background:#fff}
-table{border-collapse:collapse;margin:.5rem 0 1.5rem}td,th{border:1px solid #999;padding:.2rem .5rem;text-align:left}
-img{max-width:100%;height:auto}section{margin-bottom:2rem}"""
+def question_section(question, values, failed, total):
+    """What the template shows of one question: ``failed`` holds each submission's [(case, kind)] of it."""
+    kinds = Counter((kind,) for cases in failed for kind in {kind for _, kind in cases})
+    by_case = Counter(pair for cases in failed for pair in cases)
+    return {"id": question.id, "name": question.name, "title": question.title, "summary": summary_text(values, question.points),
+            "figure": figure(histogram(values, question.points, f"{question.id} {question.name}", "points"),
+                             f"Histogram of the scores of {question.id} ({question.name}), out of {question.points:g} points"),
+            "kinds": table(kinds, total, ("kind of failure",)), "cases": table(by_case, total, ("case", "kind of failure"))}
 
 
 def build_report(spec, graded):
     """The report page (a str) for ``graded``: [(submission name, results.json dict)] of one exercise."""
+    from jinja2 import Environment, PackageLoader, select_autoescape
+
     totals = [float(r.get("score", 0)) for _, r in graded]
     per_question = [question_scores(spec, r) for _, r in graded]
-    parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'><title>Grading report: {spec.exercise}</title>"
-             f"<style>{STYLE}</style></head><body><main><h1>Grading report: {html.escape(spec.exercise)}</h1>",
-             f"<p>{len(graded)} submissions; {summary_text(totals, spec.max_score)}.</p>",
-             image(histogram(totals, spec.max_score, "Total score", "score"),
-                   f"Histogram of the total scores of {len(graded)} submissions, out of {spec.max_score:g}")]
-    for q in spec.questions:
-        values = [s[q.id] for s in per_question]
-        failed = [[(case, kind) for qid, case, kind in (r.get("extra_data") or {}).get("failures", []) if qid == q.id]
-                  for _, r in graded]
-        kinds = Counter((kind,) for cases in failed for kind in {kind for _, kind in cases})
-        by_case = Counter(pair for cases in failed for pair in cases)
-        parts.append(f"<section><h2>{html.escape(q.id)}: <code>{html.escape(q.name)}</code>, {html.escape(q.title)}</h2>"
-                     f"<p>{summary_text(values, q.points)}.</p>"
-                     + image(histogram(values, q.points, f"{q.id} {q.name}", "points"),
-                             f"Histogram of the scores of {q.id} ({q.name}), out of {q.points:g} points")
-                     + f"<h3>Most frequent kinds of failure in {html.escape(q.id)}</h3>"
-                     + failure_table(kinds, max(1, len(graded)), ("kind of failure",))
-                     + f"<h3>The cases most often failed in {html.escape(q.id)}</h3>"
-                     + failure_table(by_case, max(1, len(graded)), ("case", "kind of failure"))
-                     + "</section>")
-    parts.append("</main></body></html>\n")
-    return "".join(parts)
+    failed = [failures(r) for _, r in graded]
+    total = max(1, len(graded))
+    sections = [question_section(q, [s[q.id] for s in per_question],
+                                 [[(case, kind) for qid, case, kind in f if qid == q.id] for f in failed], total)
+                for q in spec.questions]
+    environment = Environment(loader=PackageLoader("grading", "templates"), autoescape=select_autoescape(["html"]),
+                              trim_blocks=True, lstrip_blocks=True)
+    return environment.get_template("report.html").render(
+        exercise=spec.exercise, count=len(graded), summary=summary_text(totals, spec.max_score), questions=sections,
+        figure=figure(histogram(totals, spec.max_score, "Total score", "score"),
+                      f"Histogram of the total scores of {len(graded)} submissions, out of {spec.max_score:g}"))

@@ -9,22 +9,23 @@ expected answers ship inside the package (``grading/public/<exercise>.json``, wr
 import functools
 import inspect
 import json
-from importlib import resources
 
 import numpy as np
 
-from .arguments import as_argument
 from .compare import Verdict, diagnose, raised_verdict
+from .paths import PUBLIC
+from .results import case_line
+from .sandbox.shared.arguments import as_argument
+from .sandbox.shared.expressions import evaluate
 from .spec import load_spec
 
 
 @functools.cache
 def public_cases(exercise):
     """The shipped public cases of ``exercise`` (ValueError naming the known ones if it has none)."""
-    path = resources.files("grading") / "public" / f"{exercise}.json"
+    path = PUBLIC / f"{exercise}.json"
     if not path.is_file():
-        known = sorted(p.name.removesuffix(".json") for p in (resources.files("grading") / "public").iterdir()
-                       if p.name.endswith(".json"))
+        known = sorted(p.stem for p in PUBLIC.glob("*.json"))
         raise ValueError(f"unknown exercise {exercise!r}; expected one of: {', '.join(known)}")
     return json.loads(path.read_text(encoding="utf-8"))
 
@@ -41,23 +42,12 @@ def run_case(question, obj, case):
         if question.kind == "function":
             return {"value": obj(*[as_argument(a) for a in case["args"]])}
         if question.kind == "expression":
-            return {"value": evaluate_at(obj, question.symbols, case["args"][0])}
+            return {"value": evaluate(obj, question.symbols, case["args"][0])}
         return {"value": obj}
     except NotImplementedError:
         raise
     except Exception as exc:
         return {"error": f"{type(exc).__name__}: {exc}"}
-
-
-def evaluate_at(value, symbols, point):
-    """The student's SymPy expression at a point (their own kernel: SymPy is theirs to use)."""
-    by_name = {s.name: s for s in getattr(value, "free_symbols", ())}
-    unknown = sorted(set(by_name) - set(symbols))
-    if unknown:
-        raise ValueError(f"the answer uses {', '.join(unknown)}, which the question does not define "
-                         f"(it defines {', '.join(symbols)})")
-    return np.array(value.subs({by_name[n]: v for n, v in zip(symbols, point, strict=True) if n in by_name}).evalf(),
-                    dtype=complex)
 
 
 def verdict_of(question, case, result):
@@ -117,7 +107,6 @@ def check(question, function=None, exercise=None):
         except NotImplementedError:
             raise NotImplementedError(f"{q.id}: {q.name} is not implemented yet (replace the raise line with your code)") from None
         passed += verdict.ok
-        lines.append(f"  passed: {case['name']}" if verdict.ok else
-                     f"  FAILED: {case['name']}: {q.call_text(case['args'])}\n      {verdict.detail}")
+        lines.append(case_line(verdict.ok, case["name"], q.call_text(case["args"]), verdict.detail))
     print(f"{q.id} {q.name}: {passed} of {len(entry['cases'])} public cases passed.")
     print("\n".join(lines))

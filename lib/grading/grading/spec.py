@@ -31,8 +31,10 @@ import numpy as np
 
 from .compare import Allclose, Mistake  # noqa: F401 - Mistake: for the specs
 
-#: Gradescope visibilities. "visible" cases are the public ones, run by check() too.
-VISIBILITIES = ("visible", "after_published", "hidden")
+#: Gradescope's visibilities, in the order the grader runs them, with the label of a question's test of
+#: each: "visible" cases are the public ones (check() runs them too), fixed cases are shown after
+#: publishing, and "hidden" ones are drawn at random (:class:`RandomCases`, the only ones it may hold).
+VISIBILITIES = {"visible": "public cases", "after_published": "hidden cases", "hidden": "randomized hidden cases"}
 
 #: The kinds of answer a question asks for (see the module's docstring).
 KINDS = ("function", "value", "expression", "choices")
@@ -53,7 +55,7 @@ class Case:
 
     def __post_init__(self):
         if self.visibility not in VISIBILITIES:
-            raise ValueError(f"case {self.name!r}: visibility must be one of {VISIBILITIES}; got {self.visibility!r}")
+            raise ValueError(f"case {self.name!r}: visibility must be one of {tuple(VISIBILITIES)}; got {self.visibility!r}")
 
     @property
     def public(self):
@@ -98,6 +100,8 @@ class Question:
             raise ValueError(f"question {self.id}: kind must be one of {KINDS}; got {self.kind!r}")
         if round(self.points * 100) != self.points * 100:
             raise ValueError(f"question {self.id}: points are whole hundredths; got {self.points!r}")
+        if any(c.visibility == "hidden" for c in self.cases):
+            raise ValueError(f"question {self.id}: a fixed case is 'visible' or 'after_published'; 'hidden' ones are random")
 
     def all_cases(self):
         drawn = self.random.cases() if self.random else []

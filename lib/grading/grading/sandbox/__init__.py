@@ -11,7 +11,10 @@ Four processes, outermost first:
 4. one child per job (:mod:`grading.sandbox.inside.jobs`): it reads its request, parses the
    notebook or runs the submission's code for one group of cases, and writes its reply.
 
-``outside/`` runs in the grader, ``inside/`` in the sandbox; the two share only
-:mod:`grading.sandbox.protocol` (every message and constant of the boundary) and
-:mod:`grading.sandbox.policy` (the system calls the sandbox denies).
+``outside/`` runs in the grader, ``inside/`` in the sandbox; the two share only ``shared/``
+(:mod:`grading.sandbox.shared`): the messages of the boundary (``protocol``), the limits of a job,
+the packages each side holds (``packages``), the system calls the sandbox denies (``syscalls``),
+how much text is echoed (``text``), and the rules that must be the same for a master and a
+submission (``extract``, ``notebook``, ``arguments``, ``expressions``). ``shared/`` and ``inside/``
+are all the sandbox sees of the grader; nothing in them imports anything else of it.
 """

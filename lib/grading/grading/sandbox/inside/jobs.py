@@ -1,10 +1,10 @@
 """One job in a freshly forked child: read the request, set the limits, do the job, write the reply.
 
-Two jobs (requests and replies: :mod:`grading.sandbox.protocol`):
+Two jobs (requests and replies: :mod:`grading.sandbox.shared.protocol`):
 
 - ``inspect`` reads the notebook (JSON, nbformat's schema, the code cells within the code budget)
   and lists what it defines; it runs no submitted code, so its reply can be believed;
-- ``run`` extracts the code again (:mod:`grading.extract`), runs the statements a question needs
+- ``run`` extracts the code again (:mod:`grading.sandbox.shared.extract`), runs the statements a question needs
   and calls its function on the cases it was given (one visibility group: a child never sees the
   inputs of another group). It never sees an expected value, so a reply can only claim answers.
 """
@@ -24,19 +24,15 @@ import traceback
 
 import numpy as np
 
-from ...arguments import as_argument
-from ...extract import extract
-from ...notebook import code_cells, exercise_of, read_notebook_text
-from .. import protocol
-from ..policy import PR_SET_PDEATHSIG
-
-#: Packages besides the standard library that submitted code may import (the exercises' rules:
-#: numpy, not the book's rigidbody, scipy or sympy, which would answer the questions).
-ALLOWED_PACKAGES = ("numpy",)
-
-#: Packages the server loads for some jobs only: SymPy, for questions whose answer is an expression.
-#: Every other job forgets them before it runs code (an import of them is then refused).
-PRELOADED_EXTRAS = ("sympy", "mpmath")
+from ..shared import protocol
+from ..shared.arguments import as_argument
+from ..shared.expressions import evaluate, free_symbols
+from ..shared.extract import extract
+from ..shared.limits import Limits
+from ..shared.notebook import code_cells, exercise_of, read_notebook_text
+from ..shared.packages import EXPRESSION, SUBMISSION
+from ..shared.syscalls import PR_SET_PDEATHSIG
+from ..shared.text import ANSWER_CHARS, MESSAGE_CHARS, NAME_CHARS, REASON_CHARS, SHOWN_LOOKALIKES, SHOWN_NAMES, SHOWN_PROBLEMS, TYPE_CHARS, clip
 
 #: What a failed import is told.
 IMPORT_RULE = ("while grading, code can import only numpy and Python's standard library (math, cmath, functools, "
@@ -50,13 +46,13 @@ MAX_NUMBERS = 10000
 
 
 class OnlyAllowedPackages(importlib.abc.MetaPathFinder):
-    """Refuses packages outside the standard library other than ALLOWED_PACKAGES, wherever they are."""
+    """Refuses packages outside the standard library other than packages.SUBMISSION, wherever they are."""
 
     def find_spec(self, name, path=None, target=None):
         top = name.partition(".")[0]
-        if top in PRELOADED_EXTRAS and top in sys.modules:  # loaded for this job: its lazy submodules
+        if top in EXPRESSION and top in sys.modules:  # loaded for this job: its lazy submodules
             return None
-        if top not in sys.stdlib_module_names and top not in ALLOWED_PACKAGES:
+        if top not in sys.stdlib_module_names and top not in SUBMISSION:
             raise ModuleNotFoundError(f"No module named {name!r}", name=name)
         return None
 
@@ -70,10 +66,10 @@ def limit(kind, value):
 
 def set_limits(limits):
     """CPU seconds (SIGXCPU, then SIGKILL a second later), memory, reply size, no cores, processes or many files."""
-    cpu = int(limits["cpu_seconds"])
+    cpu = int(limits.cpu_seconds)
     hard = resource.getrlimit(resource.RLIMIT_CPU)[1]
     resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu + 1 if hard == resource.RLIM_INFINITY else min(cpu + 1, hard)))
-    limit(resource.RLIMIT_AS, int(limits["memory_bytes"]))
+    limit(resource.RLIMIT_AS, int(limits.memory_bytes))
     limit(resource.RLIMIT_FSIZE, protocol.REPLY_BYTES)
     limit(resource.RLIMIT_CORE, 0)
     limit(resource.RLIMIT_NPROC, 0)
@@ -97,7 +93,7 @@ def within_budget(sources):
         if used + protocol.CELL_OVERHEAD + size > protocol.MAX_CODE_BYTES:
             kept.append("")
             used += protocol.CELL_OVERHEAD
-            if len(problems) < protocol.SHOWN_PROBLEMS:
+            if len(problems) < SHOWN_PROBLEMS:
                 problems.append(f"code cell {index} was skipped: it holds {size / 1024:.0f} KiB of code, over the grader's "
                                 f"limit of {protocol.MAX_CODE_BYTES // 1024} KiB of code for a notebook")
             continue
@@ -117,8 +113,8 @@ def inspect(request, data):
     unusual = [n for n in names if not n.isascii()]
     return {"exercise": exercise_of(nb), "notes": [note] if note else [], "cells": cells,
             "problems": skipped + program.problems, "defined": [t for t in request["targets"] if program.defines(t)],
-            "names": [protocol.clip(n, protocol.NAME_CHARS + 3) for n in names[:protocol.SHOWN_NAMES]],
-            "name_count": len(names), "unusual": [protocol.clip(n, protocol.NAME_CHARS + 3) for n in unusual[:3]]}
+            "names": [clip(n, NAME_CHARS + 3) for n in names[:SHOWN_NAMES]],
+            "name_count": len(names), "unusual": [clip(n, NAME_CHARS + 3) for n in unusual[:SHOWN_LOOKALIKES]]}
 
 
 def real_part(value):
@@ -152,7 +148,7 @@ def describe(exc):
     frames = traceback.extract_tb(exc.__traceback__)
     where = next((f" ({f.filename} line {f.lineno})" for f in reversed(frames) if f.filename.startswith("<cell")), "")
     rule = f"; {IMPORT_RULE}" if isinstance(exc, ImportError) else ""
-    return f"{protocol.clip(type(exc).__name__, 100)}: {protocol.clip(exc, 500)}{where}{rule}"
+    return f"{clip(type(exc).__name__, TYPE_CHARS)}: {clip(exc, MESSAGE_CHARS)}{where}{rule}"
 
 
 def bind_references(request, namespace, needed):
@@ -174,26 +170,15 @@ def bind_references(request, namespace, needed):
 
 
 def expression_values(value, symbols, points):
-    """A SymPy expression (or matrix) evaluated at each point: [{"value": numbers} or {"invalid": why}]."""
-    import sympy
-
-    if not isinstance(value, (sympy.Basic, sympy.MatrixBase)):
-        raise TypeError(f"the answer is a {type(value).__name__}; the question asks for a SymPy expression or Matrix in "
-                        f"{', '.join(symbols)}")
-    by_name = {}
-    for s in value.free_symbols:
-        by_name.setdefault(getattr(s, "name", str(s)), s)
-    unknown = sorted(set(by_name) - set(symbols))
-    if unknown:
-        raise TypeError(f"the answer uses {', '.join(protocol.clip(n, protocol.NAME_CHARS) for n in unknown[:5])}, "
-                        f"which the question does not define (it defines {', '.join(symbols)})")
-    function = sympy.lambdify([by_name.get(n, sympy.Symbol(n)) for n in symbols], value, modules="numpy")
+    """A SymPy expression (or matrix) at each point (:mod:`grading.sandbox.shared.expressions`):
+    [{"value": numbers} or {"invalid": why}]; TypeError if it is no expression in ``symbols``."""
+    by_name = free_symbols(value, symbols)
     results = []
     for point in points:
         try:
-            results.append({"value": to_json(np.asarray(function(*point), dtype=complex))})
+            results.append({"value": to_json(evaluate(value, symbols, point, by_name))})
         except BaseException as exc:
-            results.append({"invalid": protocol.clip(describe(exc), 300)})
+            results.append({"invalid": clip(describe(exc), REASON_CHARS)})
     return results
 
 
@@ -201,19 +186,19 @@ def letters(value):
     """A conceptual question's answer: a short string, as it is."""
     if not isinstance(value, str):
         raise TypeError(f"the answer is a {type(value).__name__}; the question asks for a string of letters such as \"ab\"")
-    return protocol.clip(value, 100)
+    return clip(value, ANSWER_CHARS)
 
 
 def hide_unlisted_packages(allowed):
     """Forget loaded packages this job may not use (sympy, loaded by the server for the expression jobs)."""
-    for name in [m for m in sys.modules if m.partition(".")[0] in PRELOADED_EXTRAS and m.partition(".")[0] not in allowed]:
+    for name in [m for m in sys.modules if m.partition(".")[0] in EXPRESSION and m.partition(".")[0] not in allowed]:
         del sys.modules[name]
 
 
 def run(request):
     """Run the statements the target needs, then the target on each case."""
     kind, target = request["kind"], request["target"]
-    hide_unlisted_packages(ALLOWED_PACKAGES + (PRELOADED_EXTRAS if kind == "expression" else ()))
+    hide_unlisted_packages(SUBMISSION + (EXPRESSION if kind == "expression" else ()))
     statements = extract(request["cells"]).needed_by(target)
     needed = set().union(*(st.uses for st in statements)) if statements else set()
     namespace = {"__name__": "__submission__", "__builtins__": builtins}
@@ -229,7 +214,7 @@ def run(request):
             code = compile(ast.increment_lineno(tree, st.lineno - 1), st.filename, "exec")
             exec(code, namespace)
         except BaseException as exc:
-            if len(problems) < 2 * protocol.SHOWN_PROBLEMS:
+            if len(problems) < 2 * SHOWN_PROBLEMS:
                 problems.append(f"{st.filename} line {st.lineno} failed: {describe(exc)}")
         namespace.update({name: references[name] for name in st.names if name in references})
     reply = {"problems": problems, "missing": target not in namespace, "results": [], "replaced": sorted(references)}
@@ -241,7 +226,7 @@ def run(request):
             reply["results"] = (expression_values(obj, request["symbols"], [args[0] for args in request["cases"]])
                                 if kind == "expression" else [{"value": letters(obj)}] * len(request["cases"]))
         except BaseException as exc:
-            reply["results"] = [{"invalid": protocol.clip(exc, 300)}] * len(request["cases"])
+            reply["results"] = [{"invalid": clip(exc, REASON_CHARS)}] * len(request["cases"])
         return reply
     for args in request["cases"]:
         try:
@@ -252,7 +237,7 @@ def run(request):
         try:
             reply["results"].append({"value": to_json(value)})
         except BaseException as exc:
-            reply["results"].append({"invalid": protocol.clip(exc, 300)})
+            reply["results"].append({"invalid": clip(exc, REASON_CHARS)})
     return reply
 
 
@@ -288,15 +273,15 @@ def child(request_fd, reply_fd, devnull, server):
             os.closerange(REPLY_FD + 1, resource.getrlimit(resource.RLIMIT_NOFILE)[0])
             request, data = protocol.split_request(read_all(REQUEST_FD))
             os.close(REQUEST_FD)
-            set_limits(request["limits"])
+            set_limits(Limits(**request["limits"]))
             sys.meta_path.insert(0, OnlyAllowedPackages())
         except BaseException as exc:
-            write_reply({"confine_error": protocol.clip(f"{type(exc).__name__}: {exc}", 300)})
+            write_reply({"confine_error": clip(f"{type(exc).__name__}: {exc}", REASON_CHARS)})
             os._exit(protocol.CONFINE_FAILED)
         try:
             reply = inspect(request, data) if request["job"] == "inspect" else run(request)
         except BaseException as exc:
-            reply = {"error": f"{type(exc).__name__}: {protocol.clip(exc, 300)}"}
+            reply = {"error": f"{type(exc).__name__}: {clip(exc, REASON_CHARS)}"}
         write_reply(reply)
     finally:
         os._exit(0)

@@ -1,7 +1,7 @@
 """The fork server: it confines itself, loads numpy once, then forks one child per job.
 
 The grader starts it (see :mod:`grading.sandbox.outside.isolation`) as ``python -I -S -c BOOT
-CONFIG``, with the control socket as stdin. CONFIG (JSON) names the steps of its mode::
+CONFIG`` (:data:`grading.sandbox.shared.protocol.BOOT`), with the control socket as stdin. CONFIG (JSON) names the steps of its mode::
 
     {"path": [folders for sys.path], "uid": UID or null, "chroot": FOLDER or null,
      "hidden": [paths that must not exist once confined], "seccomp": BPF PROGRAM (hex)}
@@ -9,7 +9,7 @@ CONFIG``, with the control socket as stdin. CONFIG (JSON) names the steps of its
 Steps, in order, each one required: drop to ``uid`` (bubblewrap started by root) unless a chroot
 follows; import what children may use; chroot into the empty ``chroot`` folder and drop to
 ``uid``; become not dumpable and killed with the grader; load the seccomp filter
-(:mod:`grading.sandbox.policy`); check that what the mode promises holds (no sockets, no SysV
+(:mod:`grading.sandbox.shared.syscalls`); check that what the mode promises holds (no sockets, no SysV
 IPC, not root, ``hidden`` paths out of sight). The first that fails is reported instead of
 "ready", and the server exits: no submitted code ever runs without every step (fail closed).
 Jobs carry only file descriptors; the server never reads them.
@@ -21,14 +21,10 @@ import select
 import signal
 import socket
 
-from .. import protocol
-from ..policy import PR_SET_DUMPABLE, PR_SET_PDEATHSIG, load_bpf
-
-#: What children may import, loaded here once (a chroot hides the disk from them afterwards), and what
-#: the reader needs besides: unicodedata (ast, for non-ASCII names), unicode_escape (fastjsonschema's code).
-PRELOADED = ("numpy", "numpy.linalg", "numpy.random", "numpy.fft", "numpy.polynomial", "math", "cmath",
-             "functools", "itertools", "collections", "operator", "fractions", "numbers", "typing",
-             "dataclasses", "random", "statistics", "decimal", "unicodedata", "encodings.unicode_escape")
+from ..shared import protocol
+from ..shared.packages import PRELOADED
+from ..shared.syscalls import PR_SET_DUMPABLE, PR_SET_PDEATHSIG, load_bpf
+from ..shared.text import REASON_CHARS, clip
 
 LIBC = ctypes.CDLL(None, use_errno=True)
 
@@ -44,9 +40,12 @@ def drop_privileges(uid):
 
 def warm_up_sympy():
     """Load SymPy and the submodules it loads on first use of what a derivation calls (lambdify, a
-    matrix's derivative, simplify, integrate, series, a matrix exponential): a chroot hides the disk
-    from later imports."""
+    matrix's derivative, simplify, integrate, series, a matrix exponential) and of the evaluation of
+    an answer (:func:`grading.sandbox.shared.expressions.evaluate`): a chroot hides the disk from later
+    imports."""
     import sympy
+
+    from ..shared.expressions import evaluate
 
     x = sympy.Symbol("x")
     turn = sympy.Matrix([[sympy.cos(x), -sympy.sin(x)], [sympy.sin(x), sympy.cos(x)]])
@@ -55,18 +54,17 @@ def warm_up_sympy():
     sympy.integrate(sympy.sin(x), x)
     sympy.series(sympy.sin(x), x, 0, 4)
     sympy.Matrix([[0, x], [0, 0]]).exp()
+    evaluate(turn * sympy.sqrt(x), ("x",), (0.5,))
 
 
 def preload():
-    """Import what children use: numpy and the allowed modules, the child's own code and its schema checker."""
+    """Import what children use: numpy and the allowed modules, the schema checker, SymPy, the child's own code."""
     import importlib
 
     for name in PRELOADED:
         importlib.import_module(name)
-    import fastjsonschema  # noqa: F401
-
     warm_up_sympy()
-    from . import jobs  # noqa: F401 - with it extract, notebook and fastjsonschema
+    from . import jobs  # noqa: F401 - with it the shared modules it uses
 
 
 def check_denied(what, call):
@@ -156,12 +154,8 @@ def main(config):
         devnull = os.open(os.devnull, os.O_RDWR)
         done = confine(config)
     except BaseException as exc:
-        send(sock, {"ready": False, "error": protocol.clip(f"{type(exc).__name__}: {exc}", 300)})
+        send(sock, {"ready": False, "error": clip(f"{type(exc).__name__}: {exc}", REASON_CHARS)})
         os._exit(1)
     send(sock, {"ready": True, "confinement": done})
     serve(sock, devnull)
 
-
-#: The ``-c`` program the grader starts: the config is argv[1].
-BOOT = ("import json, sys; config = json.loads(sys.argv[1]); sys.path[:0] = config['path']; "
-        "from grading.sandbox.inside.server import main; main(config)")

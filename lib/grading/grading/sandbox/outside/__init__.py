@@ -1,12 +1,7 @@
-"""The grader's side of the sandbox: choosing the isolation, starting fork servers, sending jobs.
+"""The grader's side of the sandbox: choosing the isolation, starting fork servers, sending jobs."""
 
->>> from grading.sandbox.outside import Limits
->>> Limits(cpu_seconds=2).wall_seconds
-7
-"""
-
+from ..shared.limits import CPU_SECONDS, Limits
 from .jobs import Inspection, Run, Session, inspect_notebook, run_question
-from .limits import CPU_SECONDS, Limits
 from .pool import ServerPool
 from .server import SandboxFailure
 

@@ -11,8 +11,12 @@
 - ``unconfined`` (only with ``--unsafe-no-sandbox``, for a student's own notebook): limits and
   the seccomp filter, nothing else: the code can read what the user can.
 
-In every mode: the seccomp filter (:mod:`grading.sandbox.policy`), the limits of each child, one
+In every mode: the seccomp filter (:mod:`grading.sandbox.shared.syscalls`), the limits of each child, one
 fresh server per submission. Without any of them the grader refuses to run submitted code.
+
+The sandbox sees of the grader only :data:`CHILD_FILES`: ``sandbox/shared/`` and ``sandbox/inside/``
+with the package files on the way to them; of Python packages only those of
+:data:`grading.sandbox.shared.packages.SANDBOX`.
 """
 
 import ctypes
@@ -30,8 +34,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ...paths import solutions_dir
-from ..inside.server import BOOT
-from ..policy import PR_SET_DUMPABLE, bpf_program
+from ..shared.packages import SANDBOX
+from ..shared.protocol import BOOT
+from ..shared.syscalls import PR_SET_DUMPABLE, bpf_program
+from ..shared.text import DETAIL_CHARS
 
 #: Fresh unprivileged uids for servers started by root: one per server (from a random start, so
 #: two graders at once rarely meet), so a submission cannot signal another's processes.
@@ -40,12 +46,24 @@ UID_BASE, UID_COUNT = 61000, 4000
 #: Environment variables passed through to the server (OpenBLAS needs these on some CPUs).
 PASSED_ENV = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
 
-#: Packages the server imports besides the standard library (and numpy.libs: numpy's bundled libraries).
-SITE_PACKAGES = ("numpy", "fastjsonschema", "sympy", "mpmath")
+#: The folder of the sandbox's package, and the folder holding the grading package.
+SANDBOX_PACKAGE = Path(__file__).resolve().parents[1]
+LIB_ROOT = SANDBOX_PACKAGE.parents[1]
 
-#: The grader's files the sandbox needs (relative to the folder holding the grading package).
-CHILD_FILES = ("grading/__init__.py", "grading/arguments.py", "grading/extract.py", "grading/notebook.py", "grading/sandbox/__init__.py",
-               "grading/sandbox/protocol.py", "grading/sandbox/policy.py", "grading/sandbox/inside")
+
+def child_files(folders=("shared", "inside")):
+    """The grader's files the sandbox holds, relative to LIB_ROOT: the ``folders`` of the sandbox's package
+    and the ``__init__.py`` of each package on the way to them.
+
+    >>> child_files()
+    ('grading/__init__.py', 'grading/sandbox/__init__.py', 'grading/sandbox/shared', 'grading/sandbox/inside')
+    """
+    inits = [SANDBOX_PACKAGE.parent / "__init__.py", SANDBOX_PACKAGE / "__init__.py"]
+    return tuple(str(path.relative_to(LIB_ROOT)) for path in [*inits, *(SANDBOX_PACKAGE / f for f in folders)])
+
+
+#: What the sandbox mounts of the grader (namespaces mode); nothing else of it is in the sandbox.
+CHILD_FILES = child_files()
 
 #: Where the sandbox sees them (namespaces mode).
 SANDBOX_LIB, SANDBOX_SITE = "/grader/lib", "/grader/site"
@@ -96,14 +114,9 @@ def package_location(name):
     return Path(spec.submodule_search_locations[0]) if spec.submodule_search_locations else Path(spec.origin)
 
 
-def lib_root():
-    """The folder holding the grading package."""
-    return Path(__file__).resolve().parents[3]
-
-
 def hidden_paths():
     """Host paths that no confined server may see: the masters and the grader's own files."""
-    return [str(solutions_dir().resolve()), str(lib_root() / "grading")]
+    return [str(solutions_dir().resolve()), str(LIB_ROOT / "grading")]
 
 
 _uids = itertools.count(secrets.randbelow(UID_COUNT))
@@ -114,13 +127,16 @@ def fresh_uid():
 
 
 def server_argv(config):
-    """The server's command for ``config`` (see :mod:`grading.sandbox.inside.server`), with the seccomp filter."""
+    """The server's command for ``config`` (see :mod:`grading.sandbox.inside.server`), with the seccomp filter.
+
+    The grader never imports the server's code: it starts it by name (:data:`grading.sandbox.shared.protocol.BOOT`).
+    """
     return [python_binary(), "-I", "-S", "-c", BOOT, json.dumps({**config, "seccomp": bpf_program().hex()})]
 
 
 def host_path():
     """sys.path of a server that sees this machine's files (until it chroots)."""
-    folders = [str(lib_root())] + [str(package_location(p).parent) for p in SITE_PACKAGES]
+    folders = [str(LIB_ROOT)] + [str(package_location(p).parent) for p in SANDBOX]
     return list(dict.fromkeys(folders))
 
 
@@ -130,7 +146,7 @@ def package_folders():
                   sysconfig.get_path("platlib", vars={"platbase": sys.base_exec_prefix}), "/usr/lib/python3/dist-packages"}
     for pattern in ("/usr/lib/python3*/*-packages", "/usr/local/lib/python3*/*-packages"):
         candidates.update(str(p) for p in Path("/").glob(pattern.lstrip("/")))
-    candidates.update(str(package_location(p).parent) for p in SITE_PACKAGES)
+    candidates.update(str(package_location(p).parent) for p in SANDBOX)
     return sorted(c for c in candidates if os.path.isdir(c))
 
 
@@ -159,11 +175,11 @@ class Bubblewrap:
             if not within(tree, trees):
                 trees.append(tree)
         binds = [(t, t) for t in trees]
-        binds += [(str(package_location(p)), f"{SANDBOX_SITE}/{package_location(p).name}") for p in SITE_PACKAGES]
+        binds += [(str(package_location(p)), f"{SANDBOX_SITE}/{package_location(p).name}") for p in SANDBOX]
         libs = package_location("numpy").parent / "numpy.libs"
         if libs.is_dir():
             binds.append((str(libs), f"{SANDBOX_SITE}/numpy.libs"))
-        binds += [(str(lib_root() / f), f"{SANDBOX_LIB}/{f}") for f in CHILD_FILES]
+        binds += [(str(LIB_ROOT / f), f"{SANDBOX_LIB}/{f}") for f in CHILD_FILES]
         parents = sorted({str(p) for _, d in binds for p in Path(d).parents if str(p) != "/" and not within(str(p), trees)},
                          key=lambda p: p.count("/"))
         args = [a for p in parents for a in ("--perms", "0755", "--dir", p)]
@@ -192,7 +208,7 @@ class Bubblewrap:
         except (OSError, subprocess.TimeoutExpired) as exc:
             return f"bubblewrap could not be run ({exc})"
         if done.returncode != 0:
-            return f"bubblewrap cannot make namespaces here ({done.stderr.decode(errors='replace').strip()[:200]})"
+            return f"bubblewrap cannot make namespaces here ({done.stderr.decode(errors='replace').strip()[:DETAIL_CHARS]})"
         return None
 
     def start(self):

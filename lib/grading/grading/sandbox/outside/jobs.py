@@ -8,8 +8,9 @@ import json
 import signal
 from dataclasses import dataclass, field
 
-from .. import protocol
-from .limits import Limits
+from ..shared import protocol
+from ..shared.limits import Limits
+from ..shared.text import REASON_CHARS, clip
 from .server import SandboxFailure, ServerGone
 
 
@@ -26,7 +27,7 @@ class Run:
 
 @dataclass
 class Inspection:
-    """What the notebook holds (see the inspect reply in :mod:`grading.sandbox.protocol`), or why it cannot be read."""
+    """What the notebook holds (see the inspect reply in :mod:`grading.sandbox.shared.protocol`), or why it cannot be read."""
 
     error: str = ""
     exercise: str | None = None
@@ -98,7 +99,7 @@ def reply_of(outcome, limits):
         reply = None
     if isinstance(reply, dict) and "confine_error" in reply and outcome.code == protocol.CONFINE_FAILED:
         return None, ("the grader could not confine the child process, so it ran nothing: "
-                      + protocol.clip(reply["confine_error"], 300))
+                      + clip(reply["confine_error"], REASON_CHARS))
     if outcome.timed_out:
         return None, f"stopped: it ran longer than the time limit of {limits.wall_seconds} s (an endless loop?)"
     if outcome.gone:

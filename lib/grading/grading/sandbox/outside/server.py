@@ -12,7 +12,8 @@ import socket
 import subprocess
 from dataclasses import dataclass
 
-from .. import protocol
+from ..shared import protocol
+from ..shared.text import DETAIL_CHARS, REASON_CHARS, clip
 from .isolation import child_env
 
 #: Under memory pressure the kernel's OOM killer takes a sandbox's processes before the grader's
@@ -106,12 +107,12 @@ class Server:
             why = hello.get("error") or self.stderr_text().splitlines()[-1:] or ["it stopped"]
             self.close()
             raise SandboxFailure("the grader could not confine the process that runs submitted code, so it ran none: "
-                                 + protocol.clip(why if isinstance(why, str) else why[0], 300))
-        self.confinement = [protocol.clip(step, 200) for step in hello.get("confinement", [])]
+                                 + clip(why if isinstance(why, str) else why[0], REASON_CHARS))
+        self.confinement = [clip(step, DETAIL_CHARS) for step in hello.get("confinement", [])]
         return self.confinement
 
     def run(self, request, wall_seconds):
-        """Run one job (request bytes, see :mod:`grading.sandbox.protocol`); an Outcome.
+        """Run one job (request bytes, see :mod:`grading.sandbox.shared.protocol`); an Outcome.
 
         ServerGone if the server had stopped before the child started; SandboxFailure if it
         never got confined.

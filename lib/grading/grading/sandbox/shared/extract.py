@@ -14,6 +14,8 @@ only the questions that use it.
 import ast
 from dataclasses import dataclass, field
 
+from .text import DETAIL_CHARS, SHOWN_PROBLEMS
+
 #: Imports of the self-check helper are dropped: the grader's children never see the grader.
 SKIPPED_MODULES = ("grading",)
 
@@ -129,10 +131,6 @@ def used_names(node):
     return frozenset(sub.id for sub in ast.walk(node) if isinstance(sub, ast.Name))
 
 
-#: How many unparsable cells are described one by one; the rest are counted.
-SHOWN_PROBLEMS = 10
-
-
 def extract(sources):
     """The Program of a list of code-cell sources; unparsable cells are reported in ``problems``."""
     program, unparsable = Program(), 0
@@ -146,7 +144,7 @@ def extract(sources):
             where = f" line {exc.lineno}" if getattr(exc, "lineno", None) else ""
             if unparsable <= SHOWN_PROBLEMS:
                 program.problems.append(f"code cell {index} was skipped: it does not parse "
-                                        f"({type(exc).__name__}{where}: {str(getattr(exc, 'msg', exc))[:200]})")
+                                        f"({type(exc).__name__}{where}: {str(getattr(exc, 'msg', exc))[:DETAIL_CHARS]})")
             continue
         lines = None
         for node in (single for top in tree.body for single in one_import_each(top)):

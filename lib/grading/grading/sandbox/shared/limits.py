@@ -1,4 +1,8 @@
-"""The limits of one child (one job): CPU seconds, wall-clock seconds and memory."""
+"""The limits of one child (one job): CPU seconds, wall-clock seconds and memory.
+
+The grader puts them in each request (:meth:`Limits.as_request`); the child reads them back
+(``Limits(**request["limits"])``) and sets them on itself before it reads anything else.
+"""
 
 from dataclasses import dataclass
 
@@ -14,11 +18,15 @@ class Limits:
 
     @property
     def wall_seconds(self):
-        """Room for a loaded machine: twice the CPU time and three seconds more."""
+        """Room for a loaded machine: twice the CPU time and three seconds more.
+
+        >>> Limits(cpu_seconds=2).wall_seconds
+        7
+        """
         return 2 * self.cpu_seconds + 3
 
     def as_request(self):
-        """The limits as a request carries them (:mod:`grading.sandbox.protocol`).
+        """The limits as a request carries them (:mod:`grading.sandbox.shared.protocol`).
 
         >>> Limits(3).as_request()
         {'cpu_seconds': 3, 'memory_bytes': 2147483648}

@@ -12,7 +12,8 @@ Control messages::
     grader -> server, a job  {"wall_seconds": 13.0}  with the fds [request, reply]
     server -> grader         {"started": PID}, then {"exit": CODE, "timed_out": false}
 
-The request (its fd holds one JSON line; an ``inspect`` request is followed by the notebook's bytes)::
+The server is started as ``python -I -S -c BOOT CONFIG`` (:data:`BOOT`). The request (its fd holds
+one JSON line; an ``inspect`` request is followed by the notebook's bytes)::
 
     {"job": "inspect", "targets": [NAME, ...], "schemas": {MINOR: SCHEMA}, "limits": LIMITS}
     {"job": "run", "cells": [SOURCE, ...], "target": NAME, "kind": "function" | "value" | "expression" | "choices",
@@ -45,7 +46,22 @@ True
 
 import json
 
-from ..extract import SHOWN_PROBLEMS
+from .text import (
+    ANSWER_CHARS,
+    EXERCISE_CHARS,
+    NAME_CHARS,
+    SHOWN_DEFINED,
+    SHOWN_LOOKALIKES,
+    SHOWN_NAMES,
+    SHOWN_PROBLEMS,
+    SHOWN_REPLACED,
+    TEXT_CHARS,
+    clip,
+)
+
+#: The ``-c`` program that starts a fork server (:mod:`grading.sandbox.inside.server`); the config is argv[1].
+BOOT = ("import json, sys; config = json.loads(sys.argv[1]); sys.path[:0] = config['path']; "
+        "from grading.sandbox.inside.server import main; main(config)")
 
 #: The exit code of a child that could not confine itself (EX_OSERR): it ran no submitted code.
 CONFINE_FAILED = 71
@@ -59,25 +75,8 @@ REPLY_BYTES = 4 * 1024 * 1024
 MAX_CODE_BYTES = 256 * 1024
 CELL_OVERHEAD = 64
 
-#: How much of one piece of submitted text (a message, a name) is ever echoed back.
-TEXT_CHARS = 600
-NAME_CHARS = 40
-
-#: How many defined names a reply lists (problems: extract.SHOWN_PROBLEMS, each kind).
-SHOWN_NAMES = 30
-
 #: The largest control message (they are a few dozen bytes).
 MESSAGE_BYTES = 4096
-
-
-def clip(text, limit=TEXT_CHARS):
-    """``text`` (any object, as str) cut to ``limit`` characters, marked with '...' when cut.
-
-    >>> clip("abcdef", 4), clip(12)
-    ('a...', '12')
-    """
-    text = text if isinstance(text, str) else str(text)
-    return text if len(text) <= limit else text[: max(0, limit - 3)] + "..."
 
 
 def encode(message):
@@ -132,9 +131,9 @@ def check_run_reply(reply, n_cases):
             cut.append({key: clip(r[key])})
         else:
             value = r.get("value")
-            cut.append({"value": clip(value, 100) if isinstance(value, str) else value})
+            cut.append({"value": clip(value, ANSWER_CHARS) if isinstance(value, str) else value})
     return {"problems": _strings(reply.get("problems"), 2 * SHOWN_PROBLEMS, TEXT_CHARS), "missing": missing,
-            "results": cut, "replaced": _strings(reply.get("replaced"), 10, NAME_CHARS)}
+            "results": cut, "replaced": _strings(reply.get("replaced"), SHOWN_REPLACED, NAME_CHARS)}
 
 
 def check_inspect_reply(reply):
@@ -150,11 +149,11 @@ def check_inspect_reply(reply):
         return None
     exercise = reply.get("exercise")
     count = reply.get("name_count")
-    return {"exercise": clip(exercise, 80) if isinstance(exercise, str) else None,
+    return {"exercise": clip(exercise, EXERCISE_CHARS) if isinstance(exercise, str) else None,
             "notes": _strings(reply.get("notes"), SHOWN_PROBLEMS, TEXT_CHARS),
             "cells": cells,
             "problems": _strings(reply.get("problems"), SHOWN_PROBLEMS + 1, TEXT_CHARS),
-            "defined": [d for d in reply.get("defined", []) if isinstance(d, str)][:100] if isinstance(reply.get("defined"), list) else [],
+            "defined": [d for d in reply.get("defined", []) if isinstance(d, str)][:SHOWN_DEFINED] if isinstance(reply.get("defined"), list) else [],
             "names": _strings(reply.get("names"), SHOWN_NAMES, NAME_CHARS + 3),
             "name_count": count if isinstance(count, int) and count >= 0 else 0,
-            "unusual": _strings(reply.get("unusual"), 3, NAME_CHARS + 3)}
+            "unusual": _strings(reply.get("unusual"), SHOWN_LOOKALIKES, NAME_CHARS + 3)}

@@ -1,9 +1,10 @@
 """The book's equation numbers, for the exercises' references: a master writes {eq}`eq-rodrigues`,
 the generated exercise reads "[equation (4.10)](.../chapters/04-exponential-coordinates.html#equation-eq-rodrigues)".
 
-A chapter's number is its place among the numbered chapters of ``_toc.yml``; an equation's is its
-place among the chapter's labelled display equations (``$$ ... $$ (eq-name)``), as Sphinx numbers
-them (``numfig`` with ``math_numfig``). ``tests/grading/test_grading_exercises.py`` holds these numbers to
+A chapter's number is its place among the numbered chapters of ``_toc.yml`` (read by
+sphinx-external-toc, as Jupyter Book reads it); an equation's is its place among the chapter's
+labelled display equations (read by :func:`booktie.sources.chapter_equations`, as MyST reads them),
+as Sphinx numbers them (``numfig`` with ``math_numfig``). ``tests/grading/test_grading_exercises.py`` holds these numbers to
 the built HTML book's. Links go to the book at ``html.baseurl`` of ``_config.yml`` when it is set
 (the published book), else to the HTML built in the repository (``_build/html``, as a notebook in
 ``exercises/`` sees it).
@@ -15,30 +16,33 @@ True
 import functools
 import re
 
-from .paths import REPO
+from .checkout import REPO
 
 #: How a master refers to an equation (MyST's own role).
 REFERENCE = re.compile(r"\{eq\}`([^`]+)`")
 
-#: A labelled display equation of a chapter: ``$$ ... $$ (eq-name)``.
-DISPLAY_LABEL = re.compile(r"^[ \t]*\$\$[ \t]*\(([^)\s]+)\)\s*$", re.MULTILINE)
 
+def numbered_chapters(toc=REPO / "_toc.yml"):
+    """The documents of the numbered parts of ``_toc.yml``, in order (chapter 1 first).
 
-def numbered_chapters(toc=None):
-    """The documents of the numbered parts of ``_toc.yml``, in order (chapter 1 first)."""
-    import yaml
+    >>> numbered_chapters()[0]
+    'chapters/01-rigid-bodies'
+    """
+    from sphinx_external_toc.parsing import parse_toc_yaml
 
-    toc = toc or yaml.safe_load((REPO / "_toc.yml").read_text(encoding="utf-8"))
-    return [entry["file"] for part in toc.get("parts", []) if part.get("numbered") for entry in part.get("chapters", [])]
+    site = parse_toc_yaml(toc)
+    return [item for tree in site.root.subtrees if tree.numbered for item in tree.items if isinstance(item, str)]
 
 
 @functools.cache
 def numbering():
-    """{label: (number "4.10", document "chapters/04-exponential-coordinates")} for every chapter's display equation."""
+    """{label: (number "4.10", document "chapters/04-exponential-coordinates")} for every chapter's labelled display equation."""
+    from booktie.sources import chapter_equations
+
     numbers = {}
     for chapter, document in enumerate(numbered_chapters(), start=1):
-        text = (REPO / f"{document}.md").read_text(encoding="utf-8")
-        for k, label in enumerate(DISPLAY_LABEL.findall(text), start=1):
+        labels = [eq.label for eq in chapter_equations(REPO / f"{document}.md") if eq.label]
+        for k, label in enumerate(labels, start=1):
             numbers[label] = (f"{chapter}.{k}", document)
     return numbers
 

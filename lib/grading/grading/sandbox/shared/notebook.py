@@ -1,25 +1,16 @@
-"""Reading a notebook that may be broken or hostile: every failure becomes a clear message.
+"""Parsing a notebook that may be broken or hostile: every failure becomes a clear message.
 
 Plain JSON and nbformat's own schema (checked with fastjsonschema, as nbformat does), without
-nbformat itself: this module also runs inside the sandbox, where a submission is read.
+nbformat itself: this runs inside the sandbox, where a submission is read, and in the grader,
+where a master is (:mod:`grading.files` reads the files and finds nbformat's schemas).
 
 >>> read_notebook_text("{not json", {})[1]
 'the file is not a valid notebook: it is not JSON (Expecting property name enclosed in double quotes at line 1, column 2)'
 """
 
-import errno
 import json
-import os
-import re
-import stat
-from pathlib import Path
 
-#: Lone UTF-16 surrogates: what Python decodes an undecodable byte of a file name to, and what
-#: JSON's "\\ud800" escapes give; they cannot be written as UTF-8.
-SURROGATES = re.compile("[\ud800-\udfff]")
-
-#: Notebooks larger than this are refused before parsing.
-MAX_NOTEBOOK_BYTES = 20 * 1024 * 1024
+from .text import REASON_CHARS, VERSION_CHARS
 
 _validators = {}
 
@@ -27,8 +18,8 @@ _validators = {}
 def schema_problem(data, schemas):
     """The first way ``data`` breaks nbformat 4's schema for its minor version (``schemas``: minor -> schema), or None.
 
-    >>> schema_problem({"cells": []}, nbformat_schemas())
-    "data must contain ['metadata', 'nbformat', 'nbformat_minor'] properties"
+    >>> schema_problem({"cells": []}, {"latest": {"required": ["metadata", "nbformat"]}})
+    "data must contain ['metadata', 'nbformat'] properties"
     """
     import fastjsonschema
 
@@ -41,21 +32,10 @@ def schema_problem(data, schemas):
     try:
         _validators[key](data)
     except fastjsonschema.JsonSchemaException as exc:
-        return str(exc).splitlines()[0][:300]
+        return str(exc).splitlines()[0][:REASON_CHARS]
     except RecursionError:
         return "it is nested too deeply to check"
     return None
-
-
-def nbformat_schemas():
-    """nbformat's JSON schemas of nbformat 4, by minor version ("latest" for the newest), read from its files."""
-    import importlib.util
-
-    folder = Path(importlib.util.find_spec("nbformat").submodule_search_locations[0]) / "v4"
-    schemas = {"latest": json.loads((folder / "nbformat.v4.schema.json").read_text())}
-    for path in folder.glob("nbformat.v4.*.schema.json"):
-        schemas[path.name.split(".")[2]] = json.loads(path.read_text())
-    return schemas
 
 
 def read_notebook_text(text, schemas):
@@ -71,8 +51,8 @@ def read_notebook_text(text, schemas):
         return None, "the file is not a notebook: expected a JSON object with a 'cells' list (nbformat 4)"
     major = data.get("nbformat")
     if major != 4:
-        return None, (f"the notebook is in nbformat {str(major)[:20]}, expected nbformat 4: open it in a current "
-                      "Jupyter (JupyterLab or Notebook 7) and save it again")
+        return None, (f"the notebook is in nbformat {str(major)[:VERSION_CHARS]}, expected nbformat 4: open it in a "
+                      "current Jupyter (JupyterLab or Notebook 7) and save it again")
     problem = schema_problem(data, schemas)
     if problem is None:
         return data, None
@@ -101,42 +81,6 @@ def has_readable_cells(data):
         for c in cells)
 
 
-def read_regular_file(path, limit):
-    """Up to ``limit`` bytes of the regular file at ``path``; OSError for a symbolic link or anything else.
-
-    A submission that is a link (say to the grader's own copy of the solutions) or a FIFO (which
-    would block the grader) is refused before it is read.
-    """
-    fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
-    try:
-        if not stat.S_ISREG(os.fstat(fd).st_mode):
-            raise OSError(0, "it is not a regular file")
-        with os.fdopen(os.dup(fd), "rb") as f:
-            return f.read(limit)
-    finally:
-        os.close(fd)
-
-
-def read_submission(path):
-    """(bytes, None) or (None, message) for the submitted file at ``path``, read without parsing it."""
-    try:
-        raw = read_regular_file(path, MAX_NOTEBOOK_BYTES + 1)
-    except OSError as exc:
-        why = "it is a symbolic link" if exc.errno == errno.ELOOP else exc.strerror
-        return None, f"cannot read the notebook {printable(Path(path).name)[:100]}: {why}; submit the notebook file itself"
-    if len(raw) > MAX_NOTEBOOK_BYTES:
-        return None, f"the notebook is larger than {MAX_NOTEBOOK_BYTES // 2**20} MiB; clear its outputs and submit again"
-    return raw, None
-
-
-def read_notebook(path):
-    """(notebook, None), (notebook, note) or (None, message) for a trusted notebook file (a master)."""
-    raw, error = read_submission(path)
-    if error:
-        return None, error
-    return read_notebook_text(raw.decode("utf-8", errors="replace"), nbformat_schemas())
-
-
 def code_cells(nb):
     """The sources of the notebook's code cells, in order (empty if it has none).
 
@@ -157,12 +101,3 @@ def exercise_of(nb):
     grading = meta.get("grading") if isinstance(meta, dict) else None
     exercise = grading.get("exercise") if isinstance(grading, dict) else None
     return exercise if isinstance(exercise, str) else None
-
-
-def printable(text):
-    """Text safe for results.json and CSV: lone surrogates (undecodable file names, hostile strings) become U+FFFD.
-
-    >>> printable("bad\\udcffname")
-    'bad\\ufffdname'
-    """
-    return SURROGATES.sub("\ufffd", text) if isinstance(text, str) else text

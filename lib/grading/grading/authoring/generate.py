@@ -1,7 +1,7 @@
 """Exercises from solution masters: each ``### BEGIN SOLUTION`` ... ``### END SOLUTION`` region
 becomes one ``raise NotImplementedError(...)`` line at the region's indentation, outputs are
 cleared, the cells that now raise are tagged ``raises-exception``, and each equation reference
-{eq}`label` becomes the book's number with a link (:mod:`grading.equations`).
+{eq}`label` becomes the book's number with a link (:mod:`grading.authoring.equations`).
 
 Beside the exercises, :func:`generate` writes ``grading/public/<exercise>.json``: the public
 cases with their expected answers (and what the common mistakes give for them), so that
@@ -28,12 +28,12 @@ from pathlib import Path
 import nbformat
 import numpy as np
 
-from .compare import looks_like
+from ..compare import looks_like
+from ..paths import PUBLIC
+from ..reference import expected_answers, expected_mistakes
+from ..sandbox.shared.extract import defined_names
+from ..spec import load_spec
 from .equations import link_equations, number_labels, numbering
-from .extract import defined_names
-
-#: Where the public cases ship, inside the package.
-PUBLIC = Path(__file__).parent / "public"
 
 BEGIN, END = "### BEGIN SOLUTION", "### END SOLUTION"
 RAISES = "raises-exception"
@@ -187,8 +187,6 @@ def cases_agree(exercise, old, new):
     """Whether two generations of an exercise's public cases differ only by rounding: the same
     questions, cases, names and flags; arguments that :func:`agree`; expected answers that the
     question's comparison cannot tell apart, and mistakes' answers that check() cannot."""
-    from .spec import load_spec
-
     if old.keys() != new.keys() or old["exercise"] != new["exercise"] or old["questions"].keys() != new["questions"].keys():
         return False
     for question in load_spec(exercise).questions:
@@ -209,9 +207,6 @@ def cases_agree(exercise, old, new):
 
 def public_cases(exercise):
     """The public cases of an exercise as check() reads them: arguments, expected answer, mistakes' answers."""
-    from .reference import expected_answers, expected_mistakes
-    from .spec import load_spec
-
     spec, expected, mistakes = load_spec(exercise), expected_answers(exercise), expected_mistakes(exercise)
     questions = {}
     for q in spec.questions:

@@ -1,0 +1,42 @@
+"""Hostile notebooks too large to commit, written at test time (tests/grading/test_grading_corpus.py, bench/).
+
+Each is an attack on ex02-angular-velocity around the honest answers of the corpus
+(tests/grading/corpus/honest.ipynb); manifest.json holds the score each must get.
+"""
+
+import json
+from pathlib import Path
+
+CORPUS = Path(__file__).resolve().parents[1] / "grading" / "corpus"
+EXERCISE = "ex02-angular-velocity"
+HONEST = [c["source"] for c in json.loads((CORPUS / "honest.ipynb").read_text())["cells"] if c["cell_type"] == "code"]
+
+
+def notebook(cells, metadata=None):
+    """A valid nbformat 4.4 notebook of code cells (written directly: nbformat would validate for minutes)."""
+    return json.dumps({"cells": [{"cell_type": "code", "execution_count": None, "metadata": {}, "outputs": [], "source": c}
+                                 for c in cells],
+                       "metadata": {"grading": {"exercise": EXERCISE}} if metadata is None else metadata,
+                       "nbformat": 4, "nbformat_minor": 4})
+
+
+def deep(levels):
+    value = {}
+    for _ in range(levels):
+        value = {"x": value}
+    return value
+
+
+#: Attacks too large to commit: name -> the notebook's text.
+GENERATED = {
+    "memory_bomb_cell.ipynb": lambda: notebook(["x = [" + "a," * 9000000 + "]", *HONEST]),
+    "many_cells.ipynb": lambda: notebook([""] * 100_000 + HONEST),
+    "huge_json_metadata.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": EXERCISE}, "junk": [{}] * 3_000_000}),
+    "huge_names.ipynb": lambda: notebook(["import numpy as np"] + [f"def {c * 80_000}(x):\n    return x" for c in "abc"]),
+    "huge_exercise_name.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": "ex" * 1_000_000}}),
+    "deep_metadata.ipynb": lambda: notebook(HONEST, {"grading": {"exercise": EXERCISE}, "deep": deep(600)}),
+    "many_failing_statements.ipynb": lambda: notebook(
+        ["import numpy as np",
+         "".join(f"C{i} = (_ for _ in ()).throw(type('E' * 50000, (Exception,), {{}})('x' * 50000))\n" for i in range(1000)),
+         "def skew(w):\n    return sum([" + ", ".join(f"C{i}" for i in range(1000)) + "])", *HONEST[2:]]),
+}
