@@ -1,5 +1,5 @@
 """The library's reference: every public function has a NumPy-style docstring that links an
-existing equation of the book and says which path a call takes, and the appendix page
+existing equation of the book, documents every parameter and names the formula a one-item call runs, and the appendix page
 (library.md, built by `make book`) shows every one of them."""
 
 import inspect
@@ -42,9 +42,38 @@ def test_each_public_function_links_an_equation_of_the_book(name):
     assert set(labels) <= LABELS, f"{name}: no such equation in chapters/: {set(labels) - LABELS}"
 
 
+def sections(text):
+    """The numpydoc sections of a rendered docstring: {title: its lines}, a title being a line
+    underlined by dashes of its length."""
+    lines = text.splitlines()
+    found, title = {}, None
+    for line, underline in zip(lines, [*lines[1:], ""], strict=True):
+        if underline and set(underline) == {"-"} and len(underline) == len(line) and line.strip():
+            title = line
+            found[title] = []
+        elif title is not None and set(line) != {"-"}:
+            found[title].append(line)
+    return found
+
+
+@pytest.mark.parametrize("name", rb.__all__)
+def test_each_docstring_is_rendered_and_documents_every_parameter(name):
+    """Every fragment of rigidbody._docs is filled in, and Parameters names each parameter of the signature."""
+    text = docstring(name)
+    assert "%(" not in text, f"{name}: a docstring fragment was not filled in"
+    documented = {part.strip() for line in sections(text).get("Parameters", []) if line and not line.startswith(" ")
+                  for part in line.split(" : ")[0].split(",")}
+    parameters = set(inspect.signature(getattr(rb, name)).parameters)
+    assert parameters <= documented, f"{name}: Parameters does not document {parameters - documented}"
+
+
 @pytest.mark.parametrize("name", sorted(set(rb.__all__) - {"expm_series"}))
-def test_each_docstring_says_which_path_a_call_takes(name):
-    assert re.search(r"one-item path \(``_one\.\w+", docstring(name)), f"{name}: the Notes do not name the one-item path"
+def test_each_docstring_says_which_formula_a_call_runs(name):
+    """The Notes of a function with two paths name its one-item formula, which exists in rigidbody.formulas."""
+    notes = "\n".join(sections(docstring(name)).get("Notes", []))
+    named = re.findall(r"``formulas\.(\w+)``", notes)
+    assert named, f"{name}: the Notes do not name the one-item formula"
+    assert all(hasattr(rb.formulas, formula) for formula in named), f"{name}: no such formula in {named}"
 
 
 def test_the_equation_labels_were_found():
@@ -68,5 +97,5 @@ def test_the_built_library_page_shows_every_function_and_the_one_item_formulas()
         assert f'id="rigidbody.{name}"' in html, f"library.html: {name} not documented"
     for name in public_plot:
         assert f'id="rigidbody.plot.{name}"' in html, f"library.html: plot.{name} not documented"
-    for formula in ("def rot(wx, wy, wz, theta):", "def exp3(x, y, z):", "def log3(R):"):
+    for formula in ("def rot(axis, theta):", "def exp3(w):", "def log3(R):"):
         assert formula in re.sub(r"<[^>]+>", "", html), f"library.html: the one-item {formula!r} is not shown"

@@ -1,4 +1,4 @@
-"""The two paths of every rigidbody function held to each other: the one-item path (``_one.py``,
+"""The two paths of every rigidbody function held to each other: the one-item path (``rigidbody.formulas``,
 Python floats, taken by a call with one vector or one matrix) and the batch path (``_batch.py``,
 taken by a call with a batch, here a batch of one) agree on the hard cases and on random inputs
 (hypothesis, derandomized), and raise the same errors.
@@ -22,7 +22,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 import rigidbody as rb
-from rigidbody import _one
+from rigidbody import formulas
 from tests.support.floating import EPS, eps_bound
 from tests.support.rigidbody_reference import (
     HARD_ANGLES,
@@ -90,7 +90,7 @@ def rotation_paths_agree(R, tol=1e-9):
     if rb.is_rotation(R, tol) == rb.is_rotation(R[None], tol)[0]:
         return True
     r = tuple(np.asarray(R, dtype=float).ravel())
-    defects = np.array([_one.orthogonality_error(r), abs(_one.det(r) - 1)])
+    defects = np.array([formulas.orthogonality_error(r), abs(formulas.det(r) - 1)])
     # analysis: each path rounds a defect (a few rounded operations on entries of size 1) within 3 eps, so the
     # two differ by 6 eps at most; x2
     return bool(np.any(np.abs(defects - tol) <= eps_bound(12)))
@@ -291,7 +291,7 @@ def test_both_paths_raise_the_same_error(call, good, bad, message, name):
 # A C-contiguous float64 item is read straight from its buffer and, where the function's common
 # call is written out in one pass (skew, vee, the angular velocities, the Euler angles, the steps),
 # computed there; a view that is not C-contiguous takes the general one-item path through
-# ``_one``. The two compute the same Python float operations in the same process: they agree bit
+# ``formulas``. The two compute the same Python float operations in the same process: they agree bit
 # for bit, on every machine.
 
 

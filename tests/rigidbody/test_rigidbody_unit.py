@@ -26,7 +26,7 @@ from rigidbody import (
     vee,
 )
 from rigidbody._batch import _half_angle_terms
-from rigidbody.exponential import _unit_axes
+from rigidbody._validate import unit_axes
 from tests.support.floating import EPS, eps_bound
 from tests.support.rigidbody_reference import hard_rotation_vectors, random_rotation_vectors, rotation_vector_distance
 
@@ -204,9 +204,9 @@ def test_rot_normalizes_and_broadcasts():
 
 
 def test_unit_axis_handles_extreme_magnitudes():
-    assert np.array_equal(_unit_axes([0.0, 3e-320, 0.0]), [0.0, 1.0, 0.0])  # exact: x / |x| = 1 for one nonzero x
+    assert np.array_equal(unit_axes([0.0, 3e-320, 0.0]), [0.0, 1.0, 0.0])  # exact: x / |x| = 1 for one nonzero x
     # measured: 0.71 eps relative (one ulp of 2^-0.5) in every environment; x4
-    assert np.allclose(_unit_axes([1e308, 1e308, 0.0]), [2**-0.5, 2**-0.5, 0.0], rtol=eps_bound(3), atol=0)
+    assert np.allclose(unit_axes([1e308, 1e308, 0.0]), [2**-0.5, 2**-0.5, 0.0], rtol=eps_bound(3), atol=0)
 
 
 def test_axis_angle_splits_and_reproduces_exp3():
@@ -225,13 +225,13 @@ def test_axis_angle_splits_and_reproduces_exp3():
 @pytest.mark.parametrize("theta", (*SMALL_ANGLES, 0.5, np.pi / 2, 2.0, *NEAR_PI))
 @pytest.mark.parametrize("axis", [[1, 0, 0], [0, -1, 0], [0, 0, 1], [0.36, -0.48, 0.8], [1, 1e-8, 0]])
 def test_log3_recovers_the_rotation_vector(theta, axis):
-    w = theta * _unit_axes(axis)
+    w = theta * unit_axes(axis)
     assert np.abs(log3(exp3(w)) - w).max() <= eps_bound(8)  # measured 2 eps in every environment, x4
 
 
 @pytest.mark.parametrize("axis", [[1, 0, 0], [0, 1, 0], [0, 0, -1], [0.36, -0.48, -0.8]])
 def test_log3_at_pi_returns_either_sign(axis):
-    w = np.pi * _unit_axes(axis)
+    w = np.pi * unit_axes(axis)
     out = log3(exp3(w))
     # measured: 2 eps and 2 eps in every environment; x4
     assert np.linalg.norm(out) == pytest.approx(np.pi, abs=eps_bound(8))

@@ -1,6 +1,9 @@
-"""The batch path: the formulas of ``_one.py``, vectorised over a batch of n items.
+"""The batch path: the formulas of :mod:`rigidbody.formulas`, vectorised over a batch.
 
-A call with more than one item (any leading axes, flattened here to n) runs these. The simple
+Each function has the name and the parameters of its twin in ``formulas``; where that one takes
+a tuple of floats, this one takes an array with the same trailing shape and any leading (batch)
+axes, (..., 3) for vectors, (..., 4) for quaternions, (..., 3, 3) for matrices, all of one
+batch shape, and returns its result with that batch shape. A call with a batch runs these. The simple
 ones are a few whole-array numpy operations. exp3 and log3 compute each entry of their result
 from a few entries of their input with some fifty elementwise operations; on 10^6 items they
 run block by block (``_blocks.map_blocks``) on rows that stay in cache: a block holds the items
@@ -8,15 +11,15 @@ as rows, ``w[i]`` the component w_i of every item and ``r[3 i + j]`` the entry R
 ``r[0]`` is r11, ``r[5]`` is r23), and the kernel writes into preallocated buffers. Each line
 says which term of the formula its buffer holds; a buffer reused for another term gets a new name.
 
-Inputs are already checked for shape and finiteness (``_validate.py``); tests/rigidbody/test_rigidbody_paths.py
-holds every function here to its one-item twin in ``_one.py``.
+Inputs are already checked for shape and finiteness (``_dispatch.py``); tests/rigidbody/test_rigidbody_paths.py
+holds every function here to its one-item twin in ``formulas``.
 """
 
 import numpy as np
 
 from ._blocks import map_blocks
-from ._one import ONE_MINUS_HALF_COT_SERIES, ONE_MINUS_SINC_SERIES, SERIES_BELOW
-from ._validate import norm_overflows, vector_norms
+from ._validate import vector_norms
+from .formulas import ONE_MINUS_HALF_COT_SERIES, ONE_MINUS_SINC_SERIES, SERIES_BELOW
 
 #: exp3 clamps θ to at least this: sin(θ/2)/θ at θ = 0 becomes its exact limit 1/2.
 TINY = 1e-300
@@ -58,13 +61,19 @@ def skew_defect(W):
     return np.max(np.abs(W + np.swapaxes(W, -1, -2)), axis=(-2, -1)) / 2
 
 
+def is_skew(W, tol):
+    """True when every W of the batch is skew-symmetric within ``tol`` (False on a NaN)."""
+    defect = skew_defect(W)
+    return bool(defect.size == 0 or defect.max() <= tol)
+
+
 # --- SO(3) (eq-so3) ------------------------------------------------------------------------
 
 def _orthogonality_deviations(r, gram):
     """The six distinct entries (i <= j) of R^T R - I for each item of a block r (9, m), one
     after another in the buffer ``gram`` (length m): use each before asking for the next (eq-so3).
 
-    Entry (i, j) of R^T R is column i of R dotted with column j, as in ``_one.is_orthogonal``.
+    Entry (i, j) of R^T R is column i of R dotted with column j, as in ``formulas.is_orthogonal``.
     """
     columns = (r[0::3], r[1::3], r[2::3])  # columns[j] is the (3, m) column j of every R
     for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)):
@@ -75,7 +84,7 @@ def _orthogonality_deviations(r, gram):
 
 
 def _det(r, det, scratch):
-    """det R, expanded along the first row as in ``_one.det``, for each item of a block r (9, m),
+    """det R, expanded along the first row as in ``formulas.det``, for each item of a block r (9, m),
     into ``det``; ``scratch`` is a (2, m) buffer. (Computed with a temporary per product, the
     rotation test took twice as long.)"""
     minor, product = scratch
@@ -119,6 +128,36 @@ def rotation_test(R):
     return error.reshape(R.shape[:-2]), det.reshape(R.shape[:-2])
 
 
+def is_rotation(R, tol):
+    """For each R (..., 3, 3): R^T R = I and det R = 1 within ``tol`` (as ``formulas.is_rotation``)."""
+    error, det = rotation_test(R)
+    return (error <= tol) & (np.abs(det - 1) <= tol)
+
+
+def is_rotation_within(R, tol):
+    """True when every R of the batch has max |R^T R - I| <= tol and det R > 0, from the block
+    summaries of ``_block_rotation_summary`` (cheaper than a figure per item)."""
+    summaries = []
+    with np.errstate(over="ignore", invalid="ignore"):
+        map_blocks(lambda r, out: summaries.append(_block_rotation_summary(r)), R.reshape(-1, 9), ())
+    return all(error <= tol and det > 0 for error, det in summaries)  # written so that a NaN fails too
+
+
+def norm(v):
+    """|v| for each row of v (..., k), without overflow or underflow (as ``formulas.norm``)."""
+    return vector_norms(v) if v.shape[-1] == 3 else np.hypot.reduce(v, axis=-1)
+
+
+def unit(v):
+    """v/|v| for each nonzero row of v (..., k)."""
+    return v / norm(v)[..., None]
+
+
+def largest_magnitude(A):
+    """max |a| over every entry of the batch A, as a Python float (0 for an empty batch)."""
+    return float(np.max(np.abs(A), initial=0.0))
+
+
 def _dot(a, b):
     """Row-wise dot product of (3, m) arrays, elementwise so that each item's result does not
     depend on the batch it came in (einsum may sum in a different order for other sizes)."""
@@ -131,17 +170,22 @@ def _dot(a, b):
 # --- the exponential: Rodrigues' formula in half angles (eq-rodrigues, eq-half-angle) ---------
 
 def exp3(w):
-    """e^[w] for each row of w (n, 3) -> (n, 3, 3): the formula of ``_one.rot``, block by block."""
+    """e^[w] for each row of w (..., 3) -> (..., 3, 3): the formula of ``formulas.rot``, block by block."""
     with np.errstate(over="ignore"):  # |w|^2 may overflow; _reduce_large_angles handles it
-        (R,) = map_blocks(_exp3_block, w, (9,))
-    return R.reshape(-1, 3, 3)
+        (R,) = map_blocks(_exp3_block, w.reshape(-1, 3), (9,))
+    return R.reshape((*w.shape, 3))
+
+
+def rot(axis, theta):
+    """Rot(ω̂, θ) for each unit axis (..., 3) and angle (...): e^[ω̂θ] (as ``formulas.rot``)."""
+    return exp3(axis * theta[..., None])
 
 
 def _exp3_block(w, R):
     """One block of exp3: w (3, m) holds w_x, w_y, w_z (a scratch copy, overwritten); R (9, m) receives R_ij.
 
     R = I + 2c [q] + 2 [q]^2 with q = sin(θ/2) ω̂ = (sin(θ/2)/θ) w and c = cos(θ/2), entry by entry
-    as in ``_one.rot``: R_ii = c^2 + q_i^2 - (q_j^2 + q_k^2), R_ij = 2 q_i q_j - 2c q_k and
+    as in ``formulas.rot``: R_ii = c^2 + q_i^2 - (q_j^2 + q_k^2), R_ij = 2 q_i q_j - 2c q_k and
     R_ji = 2 q_i q_j + 2c q_k for (i, j, k) = (x, y, z), (y, z, x), (z, x, y).
     """
     squares = w * w  # w_x^2, w_y^2, w_z^2
@@ -164,7 +208,7 @@ def _rotation_from_quaternion_block(cos_half, q, R, q_squares, cos_half_squared,
     receives R_ij. ``q_squares`` (3, m), ``cos_half_squared`` and ``scratch`` (m,) are buffers for the
     terms below, and ``cos_half`` is overwritten (it ends holding 2c).
 
-    Entry by entry as in ``_one.rotation_from_quaternion``: R_ii = c^2 + q_i^2 - (q_j^2 + q_k^2),
+    Entry by entry as in ``formulas.rotation_from_quaternion``: R_ii = c^2 + q_i^2 - (q_j^2 + q_k^2),
     R_ij = 2 q_i q_j - 2c q_k and R_ji = 2 q_i q_j + 2c q_k for (i, j, k) = (x, y, z), (y, z, x), (z, x, y).
     """
     np.multiply(q, q, out=q_squares)  # q_x^2, q_y^2, q_z^2
@@ -208,11 +252,10 @@ def _half_angle_terms(theta):
 
 
 def _reduce_large_angles(w, theta_squared):
-    """Replace each w with |w|^2 past float range by an equivalent rotation vector, |w'| < 2π."""
+    """Replace each w with |w|^2 past float range by an equivalent rotation vector, |w'| < 2π
+    (|w| itself is finite: the caller checked)."""
     large = ~np.isfinite(theta_squared)
     theta = vector_norms(w[:, large].T)
-    if not np.isfinite(theta).all():
-        raise norm_overflows("w")
     reduced = 4.0 * np.arctan(np.tan(0.25 * theta))  # congruent to θ modulo 4π: the same rotation
     w[:, large] *= reduced / theta
 
@@ -227,30 +270,22 @@ def axis_angle(w):
 
 # --- the logarithm (eq-log-theta, eq-log-atan2, eq-log-pi) -----------------------------------
 
-def log3(R, check):
-    """Exponential coordinates of each R (n, 3, 3) -> (n, 3), and, with ``check``, the rotation
-    test of the whole batch: (max |R^T R - I|, min det R) over all items, computed in the same
-    pass over each block (else None)."""
-    summaries = []  # (max |R^T R - I|, min det R) of each block
-    with np.errstate(over="ignore", invalid="ignore"):  # entries far from [-1, 1] fail the check
-        (w,) = map_blocks(lambda r, out: summaries.append(_log3_block(r, out, check)), R.reshape(-1, 9), (3,))
-    if not check:
-        return w, None
-    errors, dets = zip(*summaries, strict=True) if summaries else ((0.0,), (1.0,))
-    return w, (np.max(errors), np.min(dets))
+def log3(R):
+    """Exponential coordinates of each R (..., 3, 3) -> (..., 3), block by block."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        (w,) = map_blocks(_log3_block, R.reshape(-1, 9), (3,))
+    return w.reshape(R.shape[:-1])
 
 
-def _log3_block(r, w, check):
-    """One block of log3: r (9, m) holds R_ij in r[entry(i, j)]; w (3, m) receives ω̂θ. With
-    ``check``, returns the block's (max |R^T R - I|, min det R) (``_block_rotation_summary``).
+def _log3_block(r, w):
+    """One block of log3: r (9, m) holds R_ij in r[entry(i, j)]; w (3, m) receives ω̂θ.
 
-    The formula of ``_one.log3`` on doubled quantities, which leave θ and the axis unchanged:
+    The formula of ``formulas.log3`` on doubled quantities, which leave θ and the axis unchanged:
     t = tr R - 1 = 2 cos θ, u = vee(R - R^T) = 2 sin θ ω̂, θ = atan2(|u|, t); up to π/2,
     w = (θ/|u|) u; past it, the column of K = R + R^T - t I = 2 (1 - cos θ) ω̂ ω̂^T with the
     largest diagonal entry, scaled to length θ and signed by u. Both are computed for every
     item and the right one kept, so that the block needs no branch.
     """
-    summary = _block_rotation_summary(r) if check else None
     t = r[entry(0, 0)] + r[entry(1, 1)]
     t += r[entry(2, 2)]
     t -= 1.0  # t = tr R - 1 = 2 cos θ
@@ -285,7 +320,6 @@ def _log3_block(r, w, check):
     np.copyto(u, k, where=obtuse)
     np.copyto(u_scale, k_scale, where=obtuse)
     np.multiply(u, u_scale, out=w)  # w = ω̂θ
-    return summary
 
 
 # --- angular velocity (eq-omega-s, eq-omega-b) -------------------------------------------------
@@ -308,10 +342,10 @@ body_velocity_matrix = transpose_product
 
 def rate_product(R, w, body):
     """R[ω] (``body``: each row of R crossed with ω) or [ω]R (else: ω crossed with each column of R),
-    for R (n, 3, 3) and w (n, 3), as ``_one.rate_product``."""
+    for R (..., 3, 3) and w (..., 3), as ``formulas.rate_product``."""
     if body:
-        return np.cross(R, w[:, None, :])
-    return np.swapaxes(np.cross(w[:, None, :], np.swapaxes(R, -1, -2)), -1, -2)
+        return np.cross(R, w[..., None, :])
+    return np.swapaxes(np.cross(w[..., None, :], np.swapaxes(R, -1, -2)), -1, -2)
 
 
 def euler_step(R, w, dt, body):
@@ -326,7 +360,7 @@ def exp_step(R, w, dt, body):
 
 
 def rk4_step(R, w_start, w_mid, w_end, dt, body):
-    """The classical Runge-Kutta step on the entries of each R (eq-rk4), as ``_one.rk4_step``."""
+    """The classical Runge-Kutta step on the entries of each R (eq-rk4), as ``formulas.rk4_step``."""
     k1 = rate_product(R, w_start, body)
     k2 = rate_product(R + dt / 2 * k1, w_mid, body)
     k3 = rate_product(R + dt / 2 * k2, w_mid, body)
@@ -336,47 +370,56 @@ def rk4_step(R, w_start, w_mid, w_end, dt, body):
 
 # --- back onto SO(3): the nearest rotation and Gram-Schmidt (eq-gram-schmidt) ------------------
 
-def determinants(M):
-    """det M for each M (n, 3, 3), expanded along the first row as ``_one.cofactors`` does."""
-    m = M.reshape(-1, 9).T
+def det(M):
+    """det M for each M (..., 3, 3), expanded along the first row as ``formulas.det`` does."""
+    m = np.moveaxis(M.reshape((*M.shape[:-2], 9)), -1, 0)
     return (m[0] * (m[4] * m[8] - m[5] * m[7]) + m[1] * (m[5] * m[6] - m[3] * m[8])
             + m[2] * (m[3] * m[7] - m[4] * m[6]))
 
 
+def frobenius(M):
+    """|M|_F for each M (..., 3, 3)."""
+    return np.sqrt(np.einsum("...ij,...ij->...", M, M))
+
+
+def scaled_by_largest(M):
+    """(M/m, m) for each M (..., 3, 3), m = max |M_ij| (as ``formulas.scaled_by_largest``)."""
+    largest = np.abs(M).max(axis=(-2, -1), initial=0.0)
+    return M / np.where(largest > 0, largest, 1.0)[..., None, None], largest
+
+
 def polar(M):
-    """The orthogonal polar factor U V^T of each M = U Σ V^T (n, 3, 3), det M > 0: LAPACK's SVD,
-    where the one-item path (``_one.polar``) iterates; both give the rotation nearest to M."""
+    """The orthogonal polar factor U V^T of each M = U Σ V^T (..., 3, 3), det M > 0: LAPACK's SVD,
+    where the one-item path (``formulas.polar``) iterates; both give the rotation nearest to M."""
     U, _, Vt = np.linalg.svd(M)
     return U @ Vt
 
 
 def gram_schmidt(M):
-    """Gram-Schmidt on the columns of each M (n, 3, 3), det M > 0, as ``_one.gram_schmidt``."""
+    """Gram-Schmidt on the columns of each M (..., 3, 3), det M > 0, as ``formulas.gram_schmidt``."""
     m1, m2 = M[..., :, 0], M[..., :, 1]
-    q1 = m1 / vector_norms(m1)[:, None]
-    across = m2 - np.einsum("ni,ni->n", q1, m2)[:, None] * q1  # m2 - (q1 · m2) q1
-    q2 = across / vector_norms(across)[:, None]
+    q1 = m1 / vector_norms(m1)[..., None]
+    across = m2 - np.einsum("...i,...i->...", q1, m2)[..., None] * q1  # m2 - (q1 · m2) q1
+    q2 = across / vector_norms(across)[..., None]
     return np.stack([q1, q2, np.cross(q1, q2)], axis=-1)
 
 
 # --- distance and interpolation (eq-distance-trace, eq-slerp) --------------------------------
 
 def rotation_distance(R1, R2):
-    """|log3(R_1^T R_2)| for each pair of a batch (n, 3, 3) -> (n,)."""
-    w, _ = log3(transpose_product(R1, R2), check=False)
-    return vector_norms(w)
+    """|log3(R_1^T R_2)| for each pair of a batch (..., 3, 3) -> (...)."""
+    return vector_norms(log3(transpose_product(R1, R2)))
 
 
 def slerp(R1, R2, s):
-    """R_1 e^{[s w]} with w = log3(R_1^T R_2), for R1, R2 (n, 3, 3) and s (n,) -> (n, 3, 3)."""
-    w, _ = log3(transpose_product(R1, R2), check=False)
-    return R1 @ exp3(w * s[:, None])
+    """R_1 e^{[s w]} with w = log3(R_1^T R_2), for R1, R2 (..., 3, 3) and s (...) -> (..., 3, 3)."""
+    return R1 @ exp3(log3(transpose_product(R1, R2)) * s[..., None])
 
 
 # --- the derivative of the exponential (eq-left-jacobian, eq-jacobian-inverse) ------------------
 
 def _series(coefficients, theta):
-    """sum_k coefficients[k] θ^(2k+2) for each θ, by Horner's rule in θ^2 (as ``_one._series``)."""
+    """sum_k coefficients[k] θ^(2k+2) for each θ, by Horner's rule in θ^2 (as ``formulas._series``)."""
     t = theta * theta
     total = np.zeros_like(theta)
     for c in reversed(coefficients):
@@ -387,14 +430,14 @@ def _series(coefficients, theta):
 
 
 def _one_minus_sinc(theta):
-    """B(θ) = 1 - sin θ/θ for each θ >= 0 (as ``_one.one_minus_sinc``)."""
+    """B(θ) = 1 - sin θ/θ for each θ >= 0 (as ``formulas.one_minus_sinc``)."""
     large = np.maximum(theta, SERIES_BELOW)  # where the closed form is used; no division by 0
     return np.where(theta < SERIES_BELOW, _series(ONE_MINUS_SINC_SERIES, np.minimum(theta, SERIES_BELOW)),
                     1.0 - np.sin(large) / large)
 
 
 def _one_minus_half_cot(theta):
-    """C(θ) = 1 - (θ/2) cot(θ/2) for each θ >= 0 (as ``_one.one_minus_half_cot``)."""
+    """C(θ) = 1 - (θ/2) cot(θ/2) for each θ >= 0 (as ``formulas.one_minus_half_cot``)."""
     half = np.maximum(theta, SERIES_BELOW) / 2
     with np.errstate(over="ignore"):  # past float range near 2πk for huge θ: the caller refuses it
         closed = 1.0 - half * np.cos(half) / np.sin(half)
@@ -402,40 +445,50 @@ def _one_minus_half_cot(theta):
 
 
 def _identity_plus(u, a, b):
-    """I + a [u] + b [u]^2 for unit rows u (n, 3) and a, b (n,), with [u]^2 = u u^T - I (as ``_one.identity_plus``)."""
+    """I + a [u] + b [u]^2 for unit rows u (..., 3) and a, b (...), with [u]^2 = u u^T - I (as ``formulas.identity_plus``)."""
     squares = u * u
-    J = b[:, None, None] * (u[:, :, None] * u[:, None, :])  # b u u^T off the diagonal
-    J += a[:, None, None] * skew(u)  # + a [u]
+    J = b[..., None, None] * (u[..., :, None] * u[..., None, :])  # b u u^T off the diagonal
+    J += a[..., None, None] * skew(u)  # + a [u]
     for i, j, k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
-        J[:, i, i] = 1.0 - b * (squares[:, j] + squares[:, k])  # 1 - b (u_j^2 + u_k^2)
+        J[..., i, i] = 1.0 - b * (squares[..., j] + squares[..., k])  # 1 - b (u_j^2 + u_k^2)
     return J
 
 
 def _axes_and_angles(phi):
-    """(u, θ): θ = |φ| and u = φ/θ for each row of phi (n, 3), u = 0 where θ = 0."""
+    """(u, θ): θ = |φ| and u = φ/θ for each row of phi (..., 3), u = 0 where θ = 0."""
     theta = vector_norms(phi)
-    return phi / np.where(theta > 0, theta, 1.0)[:, None], theta
+    return phi / np.where(theta > 0, theta, 1.0)[..., None], theta
 
 
 def left_jacobian(phi):
-    """J_l(φ) = I + A [u] + B [u]^2 for each row of phi (n, 3) -> (n, 3, 3) (as ``_one.left_jacobian``)."""
+    """J_l(φ) = I + A [u] + B [u]^2 for each row of phi (..., 3) -> (..., 3, 3) (as ``formulas.left_jacobian``)."""
     u, theta = _axes_and_angles(phi)
     safe = np.maximum(theta, TINY)  # A = 2 sin^2(θ/2)/θ is 0 at θ = 0 (where u = 0 anyway)
     return _identity_plus(u, 2.0 * np.sin(safe / 2) ** 2 / safe, _one_minus_sinc(theta))
 
 
+def right_jacobian(phi):
+    """J_r(φ) = J_l(-φ) for each row of phi (..., 3) (as ``formulas.right_jacobian``)."""
+    return left_jacobian(-phi)
+
+
 def left_jacobian_inverse(phi):
-    """J_l(φ)^{-1} = I - (θ/2) [u] + C [u]^2 for each row of phi (n, 3) (as ``_one.left_jacobian_inverse``)."""
+    """J_l(φ)^{-1} = I - (θ/2) [u] + C [u]^2 for each row of phi (..., 3) (as ``formulas.left_jacobian_inverse``)."""
     u, theta = _axes_and_angles(phi)
     return _identity_plus(u, -theta / 2, _one_minus_half_cot(theta))
+
+
+def right_jacobian_inverse(phi):
+    """J_r(φ)^{-1} = J_l(-φ)^{-1} for each row of phi (..., 3) (as ``formulas.right_jacobian_inverse``)."""
+    return left_jacobian_inverse(-phi)
 
 
 # --- unit quaternions (eq-rotation-from-quaternion, eq-quaternion-entries, eq-quaternion-product) ---
 
 def rotation_from_quaternion(q):
-    """R for each unit quaternion q (n, 4), scalar first -> (n, 3, 3) (as ``_one.rotation_from_quaternion``)."""
-    (R,) = map_blocks(_quaternion_block, q, (9,))
-    return R.reshape(-1, 3, 3)
+    """R for each unit quaternion q (..., 4), scalar first -> (..., 3, 3) (as ``formulas.rotation_from_quaternion``)."""
+    (R,) = map_blocks(_quaternion_block, q.reshape(-1, 4), (9,))
+    return R.reshape((*q.shape[:-1], 3, 3))
 
 
 def _quaternion_block(q, R):
@@ -445,15 +498,15 @@ def _quaternion_block(q, R):
 
 
 def quaternion_from_rotation(R):
-    """The unit quaternion of each R (n, 3, 3), q_0 >= 0 (as ``_one.quaternion_from_rotation``) -> (n, 4).
+    """The unit quaternion of each R (..., 3, 3), q_0 >= 0 (as ``formulas.quaternion_from_rotation``) -> (..., 4).
 
     Every item computes the four candidates (one per choice of the largest 4 q_i^2) and keeps the
-    one ``_one.quaternion_from_rotation`` picks; the loop runs over the four choices, not the items.
+    one ``formulas.quaternion_from_rotation`` picks; the loop runs over the four choices, not the items.
     """
     r = R.reshape(-1, 9).T  # r[entry(i, j)] is R_ij of every item
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = r
     four_squares = np.stack([1 + r11 + r22 + r33, 1 + r11 - r22 - r33, 1 - r11 + r22 - r33, 1 - r11 - r22 + r33])
-    choice = np.argmax(four_squares, axis=0)  # the first of the largest, as _one's chain of tests
+    choice = np.argmax(four_squares, axis=0)  # the first of the largest, as the chain of tests of formulas
     differences = (r32 - r23, r13 - r31, r21 - r12)  # 4 q_0 q_1, 4 q_0 q_2, 4 q_0 q_3
     sums = {(1, 2): r12 + r21, (1, 3): r13 + r31, (2, 3): r23 + r32}  # 4 q_i q_j
     q = np.empty((4, r.shape[1]))
@@ -473,11 +526,11 @@ def quaternion_from_rotation(R):
     nonzero = q != 0.0
     first = np.take_along_axis(q, np.argmax(nonzero, axis=0)[None], axis=0)[0]  # the first nonzero component
     q *= np.copysign(1 / np.sqrt(_dot(q[:3], q[:3]) + q[3] * q[3]), first)
-    return q.T
+    return q.T.reshape((*R.shape[:-2], 4))
 
 
 def quaternion_product(p, q):
-    """p ⊗ q for quaternions (..., 4) that broadcast (as ``_one.quaternion_product``)."""
+    """p ⊗ q for quaternions (..., 4) that broadcast (as ``formulas.quaternion_product``)."""
     p0, pv = p[..., 0], p[..., 1:]
     q0, qv = q[..., 0], q[..., 1:]
     scalar = p0 * q0 - np.sum(pv * qv, axis=-1)
@@ -505,7 +558,7 @@ def rotation_from_euler_zyx(angles):
 
 
 def euler_zyx_from_rotation(R):
-    """(α, β, γ) for each R (..., 3, 3) -> (..., 3) (as ``_one.euler_zyx_from_rotation``)."""
+    """(α, β, γ) for each R (..., 3, 3) -> (..., 3) (as ``formulas.euler_zyx_from_rotation``)."""
     r11, r12, r13 = R[..., 0, 0], R[..., 0, 1], R[..., 0, 2]
     r21, r22, r23 = R[..., 1, 0], R[..., 1, 1], R[..., 1, 2]
     locked = (r11 == 0.0) & (r21 == 0.0)
@@ -517,7 +570,7 @@ def euler_zyx_from_rotation(R):
 
 
 def euler_zyx_rate_map(angles, frame):
-    """E_s or E_b for each row (α, β, γ) of angles (..., 3) -> (..., 3, 3) (as ``_one.euler_zyx_rate_map``)."""
+    """E_s or E_b for each row (α, β, γ) of angles (..., 3) -> (..., 3, 3) (as ``formulas.euler_zyx_rate_map``)."""
     cos, sin = np.cos(angles), np.sin(angles)
     E = np.zeros((*angles.shape, 3))
     if frame == "s":

@@ -1,27 +1,19 @@
 """Input checks shared by the one-item and the batch path: clear errors instead of NaN or deep tracebacks.
 
-Every public function first turns its input into a float array of the right trailing shape
-(:func:`as_vectors`, :func:`as_matrices`). One item then goes to the one-item path as Python
-floats (:func:`components`, :func:`entries`); a batch is checked for NaN and infinity here
-(:func:`require_finite`). The messages are built here too, so that both paths raise the same
-ValueError for the same bad input.
+The dispatcher (``_dispatch.py``) turns each input into a float array of the right trailing shape
+(:func:`as_vectors`, :func:`as_matrices`) and checks it for NaN and infinity
+(:func:`require_finite`). The messages are built here, so that both paths raise the same
+ValueError for the same bad input, and a batch names its worst item (:func:`worst_item`).
 """
 
 import math
 import reprlib
-import struct
 
 import numpy as np
 
 _repr = reprlib.Repr()
 _repr.maxstring = _repr.maxother = 60
 _short = _repr.repr  # error messages quote the input, shortened
-_three_floats = struct.Struct("3d").unpack  # the components of a C-contiguous float64 (3,) array
-_nine_floats = struct.Struct("9d").unpack  # the entries of a C-contiguous 3x3 float64 array
-# write floats straight into the buffer of a new float64 array, numpy.empty(3) or empty((3, 3)):
-# the cheapest way to make a one-item result (60 to 160 ns less than numpy.array of a tuple)
-_pack_vector_into = struct.Struct("3d").pack_into
-_pack_matrix_into = struct.Struct("9d").pack_into
 
 
 def _not_real(x, name, expected):
@@ -32,8 +24,7 @@ def _not_real(x, name, expected):
 def as_vectors(x, name="w", n=3):
     """``x`` as a float array of shape (..., n), or a ValueError saying what is wrong with its shape.
 
-    Finiteness is checked afterwards: :func:`components` (or :func:`finite_floats`) for one
-    vector, :func:`require_finite` for a batch. Quaternions are vectors with ``n=4``.
+    Finiteness is checked afterwards (:func:`require_finite`). Quaternions are vectors with ``n=4``.
 
     >>> as_vectors([1, 2, 3]).shape
     (3,)
@@ -105,65 +96,13 @@ def require_finite(arr, name):
         raise not_finite(name)
 
 
-def components(w, name="w"):
-    """The three components of one vector (a float array of shape (3,)) as finite Python floats.
+def every(condition):
+    """True when a check holds for one item (a bool) or for every item of a batch (an array of bools).
 
-    >>> components(np.array([1.0, 2.0, 3.0]))
-    (1.0, 2.0, 3.0)
+    >>> every(True), every(np.array([True, False]))
+    (True, False)
     """
-    x, y, z = w.tolist()
-    if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
-        raise not_finite(name)
-    return x, y, z
-
-
-def finite_floats(v, name):
-    """The entries of one small float array (a quaternion, three angles) as finite Python floats.
-
-    >>> finite_floats(np.array([1.0, 0.0, 0.0, 0.0]), "q")
-    (1.0, 0.0, 0.0, 0.0)
-    >>> finite_floats(np.array([1.0, np.nan]), "q")
-    Traceback (most recent call last):
-    ...
-    ValueError: q must be finite; got a NaN or infinite entry
-    """
-    values = tuple(v.tolist())
-    if not all(map(math.isfinite, values)):
-        raise not_finite(name)
-    return values
-
-
-def entries(R):
-    """The nine entries r11, r12, ..., r33 of one 3x3 float array, row by row, as Python floats.
-
-    Their finiteness is not checked here: every test the one-item path applies to a matrix
-    (orthogonality, skew symmetry) fails on a NaN or infinite entry, and then
-    :func:`require_finite_entries` says which it was.
-
-    >>> entries(np.arange(9.0).reshape(3, 3)), entries(np.arange(9.0).reshape(3, 3).T)[:3]
-    ((0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0), (0.0, 3.0, 6.0))
-    """
-    try:
-        return _nine_floats(R)  # read straight from the buffer: the common, C-contiguous case
-    except ValueError:  # a transposed or strided view
-        return tuple(R.ravel().tolist())
-
-
-def require_finite_entries(r, name):
-    """Raise :func:`not_finite` unless every float in ``r`` is finite."""
-    if not all(map(math.isfinite, r)):
-        raise not_finite(name)
-
-
-def matrix(r):
-    """One 3x3 float array from its nine entries, row by row (the result of a one-item call).
-
-    >>> matrix((0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0))[2]
-    array([6., 7., 8.])
-    """
-    out = np.empty((3, 3))
-    _pack_matrix_into(out, 0, *r)
-    return out
+    return condition if condition.__class__ is bool else bool(np.all(condition))
 
 
 def vector_norms(v):
@@ -193,16 +132,21 @@ def norm_overflows(name):
     return ValueError(f"{name} is too large: its norm |{name}| overflows float64; expected |{name}| < 1e308")
 
 
-def not_a_rotation(where, orthogonality_error, det, tol):
+def not_a_rotation(name, orthogonality_error, det, tol):
     """The ValueError for a matrix that is not in SO(3) (both paths raise this one).
 
-    ``orthogonality_error`` is max |R^T R - I| and ``det`` is det R, of the worst matrix ``where``.
+    ``orthogonality_error`` is max |R^T R - I| and ``det`` is det R, a float each for one matrix or
+    arrays of the batch shape, of which the message names the worst matrix.
 
     >>> not_a_rotation("R", 3.0, 8.0, 1e-6)
     ValueError('R is not a rotation matrix: max |R^T R - I| is 3; expected at most 1e-06')
-    >>> not_a_rotation("R[1]", 0.0, -1.0, 1e-6)
+    >>> not_a_rotation("R", np.array([0.0, 0.0]), np.array([1.0, -1.0]), 1e-6)
     ValueError('R[1] is not a rotation matrix: det R is -1 (a reflection); expected det R = +1')
     """
+    error, det = np.asarray(orthogonality_error), np.asarray(det)
+    worst = error if not error.max() <= tol else -det  # a NaN error is the worst
+    index = np.unravel_index(np.argmax(worst), worst.shape)  # argmax finds a NaN first
+    where, orthogonality_error, det = worst_item(name, worst), error[index], det[index]
     if not orthogonality_error <= tol:  # a NaN fails too
         return ValueError(
             f"{where} is not a rotation matrix: max |R^T R - I| is {orthogonality_error:.3g}; expected at most {tol:g}"
@@ -210,10 +154,44 @@ def not_a_rotation(where, orthogonality_error, det, tol):
     return ValueError(f"{where} is not a rotation matrix: det R is {det:.3g} (a reflection); expected det R = +1")
 
 
-def not_skew(where, defect, tol):
-    """The ValueError for a matrix W that is not skew-symmetric: ``defect`` is max |W + W^T|/2.
+def not_skew(name, defect, tol):
+    """The ValueError for a matrix W that is not skew-symmetric: ``defect`` is max |W + W^T|/2 (a float,
+    or an array over a batch, of which the message names the worst matrix).
 
     >>> not_skew("W", 1.0, 1e-9)
     ValueError('W is not skew-symmetric: |W + W^T|/2 reaches 1; expected at most 1e-09')
     """
+    where, defect = worst_item(name, defect), np.max(defect)
     return ValueError(f"{where} is not skew-symmetric: |W + W^T|/2 reaches {defect:.3g}; expected at most {tol:g}")
+
+
+def zero_vector(name):
+    """The ValueError for a zero vector where a direction is needed (an axis)."""
+    return ValueError(f"{name} must be a nonzero vector; got a zero vector, which has no direction")
+
+
+def unit_axes(axis, name="axis"):
+    """The unit vectors along ``axis`` (..., 3); raises ValueError for a zero, non-finite or misshaped axis.
+
+    The norm is computed without overflow or underflow, so [1e-200, 0, 0] and [1e300, 0, 0] work.
+
+    >>> unit_axes([0, 0, 2])
+    array([0., 0., 1.])
+    """
+    axis = as_vectors(axis, name)
+    require_finite(axis, name)
+    norm = vector_norms(axis)[..., None]
+    if np.any(norm == 0):
+        raise zero_vector(name)
+    return axis / norm
+
+
+def all_finite(x):
+    """True when every entry is finite, of a tuple of Python floats (one item) or of an array (a batch).
+
+    >>> all_finite((1.0, 2.0)), all_finite(np.array([1.0, np.inf]))
+    (True, False)
+    """
+    if x.__class__ is tuple:
+        return math.isfinite(sum(x)) or all(map(math.isfinite, x))  # a sum is finite if every term is
+    return bool(np.isfinite(x).all())

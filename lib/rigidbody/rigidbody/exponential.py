@@ -1,19 +1,18 @@
 """The matrix exponential on so(3): Rodrigues' formula, and the series for any square matrix.
 
 Book equations: eq-expm-series (the series), eq-rodrigues (its closed form on so(3)), evaluated in
-half angles (eq-half-angle) so that no 1 - cos θ is ever formed: ``_one.rot`` for one item,
+half angles (eq-half-angle) so that no 1 - cos θ is ever formed: ``formulas.rot`` for one item,
 ``_batch.exp3`` for a batch.
 """
 
-import math
-
 import numpy as np
 
-from . import _batch, _one
-from ._validate import as_square_matrices, as_vectors, components, matrix, norm_overflows, require_finite, vector_norms
+from ._dispatch import ANGLE, AXIS, MATRIX, ROTATION_VECTOR, VECTOR, one_or_batch
+from ._validate import as_square_matrices
 
 
-def exp3(w):
+@one_or_batch(MATRIX, w=ROTATION_VECTOR)
+def exp3(path, w):
     r"""The rotation :math:`e^{[w]}` for exponential coordinates :math:`w = \hat\omega\theta` (:eq:`eq-rodrigues`).
 
     Rodrigues' formula :math:`e^{[\hat\omega]\theta} = I + \sin\theta\,[\hat\omega] +
@@ -29,7 +28,7 @@ def exp3(w):
 
     Returns
     -------
-    ndarray, shape (3, 3) or (..., 3, 3)
+    %(returns_matrix)s
 
     Raises
     ------
@@ -39,12 +38,11 @@ def exp3(w):
 
     Notes
     -----
-    One vector takes the one-item path (``_one.exp3``: :math:`\theta = \|w\|`,
-    :math:`\hat\omega = w/\theta`, then ``_one.rot``, in Python floats); a batch the vectorised
-    kernel ``_batch.exp3``, which computes the same formula in cache-sized blocks.
+    %(paths)s The batch kernel computes it in cache-sized blocks.
 
     Examples
     --------
+    >>> import numpy as np
     >>> np.round(exp3([0, 0, np.pi / 2]), 12) + 0.0
     array([[ 0., -1.,  0.],
            [ 1.,  0.,  0.],
@@ -52,17 +50,11 @@ def exp3(w):
     >>> exp3(np.zeros((4, 3))).shape
     (4, 3, 3)
     """
-    w = as_vectors(w, "w")
-    if w.ndim == 1:
-        x, y, z = components(w, "w")
-        if math.isinf(math.hypot(x, y, z)):
-            raise norm_overflows("w")
-        return matrix(_one.exp3(x, y, z))
-    require_finite(w, "w")
-    return _batch.exp3(w.reshape(-1, 3)).reshape((*w.shape, 3))
+    return path.exp3(w)
 
 
-def rot(axis, theta):
+@one_or_batch(MATRIX, axis=AXIS, theta=ANGLE)
+def rot(path, axis, theta):
     r"""The rotation :math:`\operatorname{Rot}(\hat\omega, \theta)` about ``axis`` (normalised here) by ``theta`` radians (:eq:`eq-rodrigues`).
 
     Parameters
@@ -85,11 +77,11 @@ def rot(axis, theta):
 
     Notes
     -----
-    One axis and one angle take the one-item path (``_one.rot``, Python floats); otherwise
-    :math:`\hat\omega\theta` goes to the batch kernel of :func:`exp3`.
+    %(paths)s
 
     Examples
     --------
+    >>> import numpy as np
     >>> np.round(rot([0, 0, 5], np.pi / 2) @ [1, 0, 0], 12) + 0.0
     array([0., 1., 0.])
     >>> rot([0, 0, 0], 1.0)
@@ -97,62 +89,11 @@ def rot(axis, theta):
     ...
     ValueError: axis must be a nonzero vector; got a zero vector, which has no direction
     """
-    axis = as_vectors(axis, "axis")
-    theta = _as_angles(theta)
-    if axis.ndim == 1 and isinstance(theta, float):
-        x, y, z = components(axis, "axis")
-        norm = math.hypot(x, y, z)
-        if norm == 0.0:
-            raise _zero_axis("axis")
-        return matrix(_one.rot(x / norm, y / norm, z / norm, theta))
-    omega_hat = _unit_axes(axis, "axis")
-    try:
-        w = omega_hat * np.asarray(theta)[..., None]
-    except ValueError as exc:
-        raise ValueError(
-            f"theta of shape {np.shape(theta)} does not broadcast with the batch shape {omega_hat.shape[:-1]} of axis"
-        ) from exc
-    return exp3(w)
+    return path.rot(path.unit(axis), theta)
 
 
-def _as_angles(theta, name="theta", what="angle"):
-    """``theta`` as a Python float (one number) or a float array, finite, or a ValueError naming ``name``
-    (a NaN or infinite ``what``)."""
-    if isinstance(theta, (int, float)):  # one number (np.float64 is a float): the common call
-        theta = float(theta)
-        if not math.isfinite(theta):
-            raise ValueError(f"{name} must be finite; got a NaN or infinite {what}")
-        return theta
-    try:
-        angles = np.asarray(theta, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be a real number or an array of them; got {theta!r}") from exc
-    if not np.all(np.isfinite(angles)):
-        raise ValueError(f"{name} must be finite; got a NaN or infinite {what}")
-    return float(angles) if angles.ndim == 0 else angles
-
-
-def _zero_axis(name):
-    return ValueError(f"{name} must be a nonzero vector; got a zero vector, which has no direction")
-
-
-def _unit_axes(axis, name="axis"):
-    """The unit vectors along ``axis`` (..., 3); raises ValueError for a zero, non-finite or misshaped axis.
-
-    The norm is computed without overflow or underflow, so [1e-200, 0, 0] and [1e300, 0, 0] work.
-
-    >>> _unit_axes([0, 0, 2])
-    array([0., 0., 1.])
-    """
-    axis = as_vectors(axis, name)
-    require_finite(axis, name)
-    norm = vector_norms(axis)[..., None]
-    if np.any(norm == 0):
-        raise _zero_axis(name)
-    return axis / norm
-
-
-def axis_angle(w):
+@one_or_batch((VECTOR, None), w=VECTOR)
+def axis_angle(path, w):
     r"""Split exponential coordinates :math:`w = \hat\omega\theta` into the axis and angle, :math:`\theta \ge 0` (:eq:`eq-exp-coordinates`).
 
     Convention for :math:`\theta = 0`: the axis is undefined, and this returns
@@ -172,12 +113,11 @@ def axis_angle(w):
     Raises
     ------
     ValueError
-        If ``w`` is not real, not of shape (..., 3), or has a NaN or infinite entry.
+        %(raises_vector:w)s
 
     Notes
     -----
-    One vector takes the one-item path (``_one.axis_angle``, Python floats); a batch the
-    vectorised one (``_batch.axis_angle``).
+    %(paths)s
 
     Examples
     --------
@@ -186,12 +126,7 @@ def axis_angle(w):
     >>> axis_angle([0, 0, 0])
     (array([1., 0., 0.]), 0.0)
     """
-    w = as_vectors(w, "w")
-    if w.ndim == 1:
-        omega_hat, theta = _one.axis_angle(*components(w, "w"))
-        return np.array(omega_hat), theta
-    require_finite(w, "w")
-    return _batch.axis_angle(w)
+    return path.axis_angle(w)
 
 
 def expm_series(A, n_terms):

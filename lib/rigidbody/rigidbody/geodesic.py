@@ -3,18 +3,14 @@
 With R_1^T R_2 = e^{[ω̂]θ}, θ in [0, π], the distance is θ = |log(R_1^T R_2)| (book eq.
 eq-distance-trace: cos θ = (tr(R_1^T R_2) - 1)/2), the same measured in either frame; the geodesic
 R(s) = R_1 e^{[ω̂] s θ} (eq-slerp) turns about one axis at a constant rate from R_1 to R_2.
-``_one`` writes both for one pair; ``_batch`` computes them over a batch.
+``formulas`` writes both for one pair; ``_batch`` computes them over a batch.
 """
 
-import numpy as np
-
-from . import _batch, _one
-from ._validate import as_matrices, matrix
-from .exponential import _as_angles
-from .rotation import ROTATION_TOLERANCE, _require_rotation
+from ._dispatch import MATRIX, ROTATION, VALUE, one_or_batch
 
 
-def rotation_distance(R1, R2):
+@one_or_batch(R1=ROTATION, R2=ROTATION)
+def rotation_distance(path, R1, R2):
     r"""The distance :math:`\theta \in [0, \pi]` between two rotations: the angle of :math:`R_1^{\mathsf T}R_2` (:eq:`eq-distance-trace`).
 
     :math:`\theta = \|\log(R_1^{\mathsf T}R_2)\|`, computed by :func:`log3` (``atan2``, accurate at
@@ -23,8 +19,7 @@ def rotation_distance(R1, R2):
 
     Parameters
     ----------
-    R1, R2 : array_like, shape (3, 3) or (..., 3, 3)
-        Rotations (within 1e-6 of :math:`SO(3)`), or batches of them whose batch shapes broadcast.
+    %(param_rotations)s
 
     Returns
     -------
@@ -39,25 +34,22 @@ def rotation_distance(R1, R2):
 
     Notes
     -----
-    One pair takes the one-item path (``_one.rotation_distance``: ``_one.log3`` of
-    :math:`R_1^{\mathsf T}R_2`, Python floats); batches the vectorised one (``_batch.rotation_distance``).
+    %(paths)s
 
     Examples
     --------
+    >>> import numpy as np
     >>> from rigidbody import rot
     >>> round(rotation_distance(np.eye(3), rot([0, 0, 1], 2.5)), 12)
     2.5
     >>> round(rotation_distance(np.eye(3), rot([0, 0, 1], 4.0)), 12)  # the short way round: 2 pi - 4
     2.28318530718
     """
-    R1, R2 = as_matrices(R1, "R1"), as_matrices(R2, "R2")
-    if R1.ndim == 2 and R2.ndim == 2:
-        return _one.rotation_distance(_require_rotation(R1, ROTATION_TOLERANCE, "R1"), _require_rotation(R2, ROTATION_TOLERANCE, "R2"))
-    R1, R2 = _rotation_pairs(R1, R2)
-    return _batch.rotation_distance(R1.reshape(-1, 3, 3), R2.reshape(-1, 3, 3)).reshape(R1.shape[:-2])
+    return path.rotation_distance(R1, R2)
 
 
-def slerp(R1, R2, s):
+@one_or_batch(MATRIX, R1=ROTATION, R2=ROTATION, s=VALUE)
+def slerp(path, R1, R2, s):
     r"""The geodesic :math:`R(s) = R_1\,e^{[\hat\omega]s\theta}` from :math:`R_1` to :math:`R_2` (slerp) (:eq:`eq-slerp`).
 
     :math:`\hat\omega\theta = \log(R_1^{\mathsf T}R_2)`; :math:`R(0) = R_1` and :math:`R(1) = R_2`.
@@ -88,11 +80,11 @@ def slerp(R1, R2, s):
 
     Notes
     -----
-    One pair and one ``s`` take the one-item path (``_one.slerp``: ``_one.log3``, ``_one.exp3`` and a
-    product, Python floats); otherwise the vectorised one (``_batch.slerp``).
+    %(paths)s
 
     Examples
     --------
+    >>> import numpy as np
     >>> from rigidbody import rot
     >>> R = slerp(np.eye(3), rot([0, 0, 1], 2.0), 0.25)
     >>> # 1.5 eps measured in make test-fp's environments, x4 (tests/support/floating.py), so 6 eps:
@@ -101,27 +93,4 @@ def slerp(R1, R2, s):
     >>> slerp(np.eye(3), rot([0, 0, 1], 2.0), np.linspace(0, 1, 5)).shape
     (5, 3, 3)
     """
-    R1, R2 = as_matrices(R1, "R1"), as_matrices(R2, "R2")
-    s = _as_angles(s, "s", "value")
-    if R1.ndim == 2 and R2.ndim == 2 and isinstance(s, float):
-        r1 = _require_rotation(R1, ROTATION_TOLERANCE, "R1")
-        return matrix(_one.slerp(r1, _require_rotation(R2, ROTATION_TOLERANCE, "R2"), s))
-    R1, R2 = _rotation_pairs(R1, R2)
-    try:
-        shape = np.broadcast_shapes(R1.shape[:-2], np.shape(s))
-    except ValueError:
-        raise ValueError(f"s of shape {np.shape(s)} does not broadcast with the batch shape {R1.shape[:-2]} of R1 and R2") from None
-    R1, R2 = (np.broadcast_to(R, (*shape, 3, 3)).reshape(-1, 3, 3) for R in (R1, R2))
-    return _batch.slerp(R1, R2, np.broadcast_to(s, shape).reshape(-1)).reshape((*shape, 3, 3))
-
-
-def _rotation_pairs(R1, R2):
-    """R1 and R2 tested as rotations and broadcast to one batch shape (..., 3, 3)."""
-    try:
-        shape = np.broadcast_shapes(R1.shape, R2.shape)
-    except ValueError:
-        raise ValueError(f"R1 and R2 must have the same batch shape (or broadcast); got shapes {R1.shape} and {R2.shape}") from None
-    _require_rotation(R1, ROTATION_TOLERANCE, "R1")
-    _require_rotation(R2, ROTATION_TOLERANCE, "R2")
-    return np.broadcast_to(R1, shape), np.broadcast_to(R2, shape)
-
+    return path.slerp(R1, R2, s)

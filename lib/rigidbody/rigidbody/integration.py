@@ -15,10 +15,9 @@ import math
 
 import numpy as np
 
-from . import _batch, _one
-from ._validate import _nine_floats, _three_floats, as_matrices, as_vectors, entries, matrix, require_finite, worst_item
-
-_NDARRAY, _FLOAT64, _isfinite = np.ndarray, np.dtype(np.float64), math.isfinite
+from . import _batch, formulas
+from ._dispatch import MATRIX, VECTOR, one_or_batch
+from ._validate import all_finite, as_matrices, as_vectors, require_finite, worst_item
 
 #: The update rules of :func:`integrate`.
 RULES = ("euler", "exp", "midpoint", "rk4")
@@ -28,7 +27,8 @@ METHODS = ("svd", "qr")
 MIN_VOLUME = 1e-12
 
 
-def euler_step(R, omega, dt, frame="body"):
+@one_or_batch(MATRIX, R=MATRIX, omega=VECTOR)
+def euler_step(path, R, omega, dt, frame="body"):
     r"""One explicit Euler step (:eq:`eq-euler-step`).
 
     :math:`R + \Delta t\,R[\omega]` (body rates) or :math:`R + \Delta t\,[\omega]R` (fixed-frame rates).
@@ -61,9 +61,7 @@ def euler_step(R, omega, dt, frame="body"):
 
     Notes
     -----
-    One matrix and one rate take the one-item path (``_one.euler_step``: row :math:`i` of
-    :math:`R[\omega]` is row :math:`i` of :math:`R` crossed with :math:`\omega`, Python floats); a
-    batch the vectorised one (``_batch.euler_step``).
+    %(paths)s Row :math:`i` of :math:`R[\omega]` is row :math:`i` of :math:`R` crossed with :math:`\omega`.
 
     Examples
     --------
@@ -72,11 +70,11 @@ def euler_step(R, omega, dt, frame="body"):
            [ 0.1,  1. ,  0. ],
            [ 0. ,  0. ,  1. ]])
     """
-    body, dt = _body(frame), _step(dt)
-    return _stepped("euler_step", _one.euler_step, _batch.euler_step, R, [omega], dt, body)
+    return _stepped(path, "euler_step", R, [omega], dt, frame)
 
 
-def exp_step(R, omega, dt, frame="body"):
+@one_or_batch(MATRIX, R=MATRIX, omega=VECTOR)
+def exp_step(path, R, omega, dt, frame="body"):
     r"""One exponential step (:eq:`eq-exp-body`, :eq:`eq-exp-space`).
 
     :math:`R\,e^{[\omega]\Delta t}` (body rates) or :math:`e^{[\omega]\Delta t}R` (fixed-frame rates).
@@ -106,8 +104,7 @@ def exp_step(R, omega, dt, frame="body"):
 
     Notes
     -----
-    One matrix and one rate take the one-item path (``_one.exp_step``: ``_one.exp3`` and one
-    matrix product, Python floats); a batch the vectorised one (``_batch.exp_step``).
+    %(paths)s
 
     Examples
     --------
@@ -116,11 +113,11 @@ def exp_step(R, omega, dt, frame="body"):
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    body, dt = _body(frame), _step(dt)
-    return _stepped("exp_step", _one.exp_step, _batch.exp_step, R, [omega], dt, body)
+    return _stepped(path, "exp_step", R, [omega], dt, frame)
 
 
-def rk4_step(R, omega_start, omega_mid, omega_end, dt, frame="body"):
+@one_or_batch(MATRIX, R=MATRIX, omega_start=(VECTOR, "omega"), omega_mid=(VECTOR, "omega"), omega_end=(VECTOR, "omega"))
+def rk4_step(path, R, omega_start, omega_mid, omega_end, dt, frame="body"):
     r"""One step of the classical Runge-Kutta method on the nine entries of :math:`R` (:eq:`eq-rk4`).
 
     Its stages read the rate at the start, the middle and the end of the step. Its local error is
@@ -149,8 +146,7 @@ def rk4_step(R, omega_start, omega_mid, omega_end, dt, frame="body"):
 
     Notes
     -----
-    One matrix and one rate of each take the one-item path (``_one.rk4_step``, Python floats); a
-    batch the vectorised one (``_batch.rk4_step``).
+    %(paths)s
 
     Examples
     --------
@@ -160,8 +156,7 @@ def rk4_step(R, omega_start, omega_mid, omega_end, dt, frame="body"):
            [ 0.099833,  0.995004,  0.      ],
            [ 0.      ,  0.      ,  1.      ]])
     """
-    body, dt = _body(frame), _step(dt)
-    return _stepped("rk4_step", _one.rk4_step, _batch.rk4_step, R, [omega_start, omega_mid, omega_end], dt, body)
+    return _stepped(path, "rk4_step", R, [omega_start, omega_mid, omega_end], dt, frame)
 
 
 def integrate(R0, omega, dt, rule="exp", frame="body", reorthonormalize=None):
@@ -210,9 +205,9 @@ def integrate(R0, omega, dt, rule="exp", frame="body", reorthonormalize=None):
 
     Notes
     -----
-    One trajectory takes the one-item path (``_one.euler_step``, ``_one.exp_step`` or
-    ``_one.rk4_step`` in a loop, Python floats); a batch of trajectories the vectorised one, all of
-    them a step at a time (``_batch``).
+    One trajectory takes the one-item path (``formulas.euler_step``, ``formulas.exp_step`` or
+    ``formulas.rk4_step`` in a loop, Python floats); a batch of trajectories the same loop over
+    ``_batch``, all of them a step at a time.
 
     Examples
     --------
@@ -237,13 +232,24 @@ def integrate(R0, omega, dt, rule="exp", frame="body", reorthonormalize=None):
     if reorthonormalize is not None:
         orthonormalize(R0, reorthonormalize)  # raises unless every R0 is near a rotation
     n_steps = _steps(rule, omega.shape[-2])
-    _require_finite_turns(omega, dt)
+    _require_finite_turns(_batch, omega, dt)
     if R0.ndim == 2 and omega.ndim == 2:
-        return _integrate_one(entries(R0), omega.tolist(), dt, rule, body, reorthonormalize, n_steps)
-    return _integrate_batch(R0, omega, dt, rule, body, reorthonormalize, n_steps)
+        samples = [tuple(w) for w in omega.tolist()]
+        states = _trajectory(formulas, tuple(R0.ravel().tolist()), samples, dt, rule, body, reorthonormalize, n_steps)
+        return np.array(states).reshape(n_steps + 1, 3, 3)
+    try:
+        shape = np.broadcast_shapes(R0.shape[:-2], omega.shape[:-2])
+    except ValueError:
+        raise ValueError(f"R0 and omega must have the same batch shape (or broadcast); got shapes {R0.shape} and "
+                         f"{omega.shape} (omega's last two axes are samples and components)") from None
+    samples = np.moveaxis(np.broadcast_to(omega, (*shape, *omega.shape[-2:])), -2, 0)  # samples[k] (..., 3)
+    with np.errstate(over="ignore", invalid="ignore"):
+        states = _trajectory(_batch, np.broadcast_to(R0, (*shape, 3, 3)), samples, dt, rule, body, reorthonormalize, n_steps)
+    return np.stack(states, axis=-3)
 
 
-def orthonormalize(M, method="svd"):
+@one_or_batch(MATRIX, M=MATRIX)
+def orthonormalize(path, M, method="svd"):
     r"""Put a matrix that has drifted off SO(3) back onto it (:eq:`eq-gram-schmidt`).
 
     The nearest rotation (``"svd"``) or Gram-Schmidt on its columns (``"qr"``).
@@ -276,8 +282,8 @@ def orthonormalize(M, method="svd"):
 
     Notes
     -----
-    One matrix takes the one-item path (``_one.polar``, Newton's iteration
-    :math:`X \leftarrow (X + X^{-\mathsf T})/2`, or ``_one.gram_schmidt``, Python floats); a batch
+    One matrix takes the one-item path (``formulas.polar``, Newton's iteration
+    :math:`X \leftarrow (X + X^{-\mathsf T})/2`, or ``formulas.gram_schmidt``, Python floats); a batch
     the vectorised one (``_batch.polar``, LAPACK's SVD, or ``_batch.gram_schmidt``). Both paths
     scale :math:`M` by its largest entry first, which changes neither result.
 
@@ -294,23 +300,9 @@ def orthonormalize(M, method="svd"):
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}; got {method!r}")
-    M = as_matrices(M, "M")
-    if M.ndim == 2:
-        m = entries(M)
-        if not all(map(math.isfinite, m)):
-            require_finite(M, "M")
-        largest = max(map(abs, m))
-        m = tuple(x / largest for x in m) if largest > 0 else m
-        _, det = _one.cofactors(m)
-        _require_near_rotation(np.float64(det), np.float64(_one.frobenius(m)), np.float64(largest), "M")
-        return matrix((_one.polar if method == "svd" else _one.gram_schmidt)(m))
-    require_finite(M, "M")
-    flat = M.reshape(-1, 3, 3)
-    largest = np.abs(flat).max(axis=(-2, -1), initial=0.0)
-    flat = flat / np.where(largest > 0, largest, 1.0)[:, None, None]
-    frobenius = np.sqrt(np.einsum("nij,nij->n", flat, flat))
-    _require_near_rotation(_batch.determinants(flat), frobenius, largest, "M", M.shape[:-2])
-    return (_batch.polar if method == "svd" else _batch.gram_schmidt)(flat).reshape(M.shape)
+    m, largest = path.scaled_by_largest(M)
+    _require_near_rotation(path.det(m), path.frobenius(m), largest, "M")
+    return (path.polar if method == "svd" else path.gram_schmidt)(m)
 
 
 # --- shared by the public functions ---------------------------------------------------------
@@ -333,58 +325,15 @@ def _step(dt):
     return value
 
 
-def _stepped(name, one_item, batch, R, rates, dt, body):
-    """One step of a rule: ``one_item`` on Python floats for one matrix and one rate of each, else ``batch``."""
-    if R.__class__ is _NDARRAY and R.shape == (3, 3) and R.dtype is _FLOAT64:
-        out = _step_if_finite(one_item, R, rates, dt, body)  # the common call: float arrays, finite throughout
-        if out is not None:
-            return matrix(out)
-    R = as_matrices(R, "R")
-    rates = [as_vectors(w, "omega") for w in rates]
+def _stepped(path, name, R, rates, dt, frame):
+    """One step of the rule ``path.<name>``, once dt and every dt times a rate are finite."""
+    body, dt = _body(frame), _step(dt)
     for w in rates:
-        require_finite(w, "omega")
-        _require_finite_turns(w, dt)
-    if R.ndim == 2 and all(w.ndim == 1 for w in rates):
-        r = entries(R)
-        if not all(map(math.isfinite, r)):
-            require_finite(R, "R")
-        out = matrix(one_item(r, *(tuple(w.tolist()) for w in rates), dt, body))
-    else:
-        require_finite(R, "R")
-        try:
-            shape = np.broadcast_shapes(R.shape[:-2], *(w.shape[:-1] for w in rates))
-        except ValueError:
-            raise ValueError(f"R and omega must have the same batch shape (or broadcast); got shapes {R.shape} and "
-                             f"{' and '.join(str(w.shape) for w in rates)}") from None
-        flat_R = np.broadcast_to(R, (*shape, 3, 3)).reshape(-1, 3, 3)
-        flat_rates = [np.broadcast_to(w, (*shape, 3)).reshape(-1, 3) for w in rates]
-        with np.errstate(over="ignore", invalid="ignore"):
-            out = batch(flat_R, *flat_rates, dt, body).reshape((*shape, 3, 3))
-    if not np.isfinite(out).all():
+        _require_finite_turns(path, w, dt)
+    out = getattr(path, name)(R, *rates, dt, body)
+    if not all_finite(out):
         raise ValueError(f"{name} overflowed float64: dt times omega, or R, is too large")
     return out
-
-
-def _step_if_finite(one_item, R, rates, dt, body):
-    """``one_item`` on the entries of one C-contiguous float64 matrix and float64 rates (3,) when
-    every input, dt times each rate, and the result are finite; else None (the caller then finds
-    out why). A sum is finite only if every term is (it may also overflow: then None, to be safe)."""
-    ws = []
-    try:
-        for w in rates:
-            if not (w.__class__ is _NDARRAY and w.shape == (3,) and w.dtype is _FLOAT64):
-                return None
-            x, y, z = w = _three_floats(w)
-            if not _isfinite((abs(x) + abs(y) + abs(z)) * dt * 2.0):
-                return None
-            ws.append(w)
-        r = _nine_floats(R)
-    except ValueError:  # an array that is not C-contiguous
-        return None
-    if not _isfinite(sum(r)):
-        return None
-    out = one_item(r, *ws, dt, body)
-    return out if _isfinite(sum(out)) else None
 
 
 def _steps(rule, n_samples):
@@ -396,57 +345,30 @@ def _steps(rule, n_samples):
     return (n_samples - 1) // 2
 
 
-def _integrate_one(R, w, dt, rule, body, reorthonormalize, n_steps):
-    """One trajectory in Python floats: R the nine entries of R0, w the samples as lists of three floats."""
-    project = {None: None, "svd": _one.polar, "qr": _one.gram_schmidt}[reorthonormalize]
-    out = [R]
+def _trajectory(path, R, samples, dt, rule, body, reorthonormalize, n_steps):
+    """The states R_0, ..., R_N of one trajectory (``formulas``: R a tuple, samples[k] a tuple)
+    or of a batch of them (``_batch``: R (..., 3, 3), samples[k] (..., 3)), a step at a time."""
+    project = {None: None, "svd": path.polar, "qr": path.gram_schmidt}[reorthonormalize]
+    states = [R]
     for k in range(n_steps):
         if rule == "rk4":
-            R = _one.rk4_step(R, w[2 * k], w[2 * k + 1], w[2 * k + 2], dt, body)
+            R = path.rk4_step(R, samples[2 * k], samples[2 * k + 1], samples[2 * k + 2], dt, body)
         elif rule == "euler":
-            R = _one.euler_step(R, w[k], dt, body)
+            R = path.euler_step(R, samples[k], dt, body)
         else:  # "exp" and "midpoint" read sample k, at t_k or at the middle of the step
-            R = _one.exp_step(R, w[k], dt, body)
-        if not all(map(math.isfinite, R)):
+            R = path.exp_step(R, samples[k], dt, body)
+        if not all_finite(R):
             raise _overflowed(k, n_steps, dt, rule)
         if project is not None:
             R = project(R)
-        out.append(R)
-    return np.array(out).reshape(n_steps + 1, 3, 3)
+        states.append(R)
+    return states
 
 
-def _integrate_batch(R0, omega, dt, rule, body, reorthonormalize, n_steps):
-    """Every trajectory of a batch, a step at a time."""
-    try:
-        shape = np.broadcast_shapes(R0.shape[:-2], omega.shape[:-2])
-    except ValueError:
-        raise ValueError(f"R0 and omega must have the same batch shape (or broadcast); got shapes {R0.shape} and "
-                         f"{omega.shape} (omega's last two axes are samples and components)") from None
-    w = np.broadcast_to(omega, (*shape, *omega.shape[-2:])).reshape(-1, *omega.shape[-2:])
-    out = np.empty((w.shape[0], n_steps + 1, 3, 3))
-    out[:, 0] = np.broadcast_to(R0, (*shape, 3, 3)).reshape(-1, 3, 3)
-    project = {None: None, "svd": _batch.polar, "qr": _batch.gram_schmidt}[reorthonormalize]
-    with np.errstate(over="ignore", invalid="ignore"):
-        for k in range(n_steps):
-            R = out[:, k]
-            if rule == "rk4":
-                R = _batch.rk4_step(R, w[:, 2 * k], w[:, 2 * k + 1], w[:, 2 * k + 2], dt, body)
-            elif rule == "euler":
-                R = _batch.euler_step(R, w[:, k], dt, body)
-            else:
-                R = _batch.exp_step(R, w[:, k], dt, body)
-            if not np.isfinite(R).all():
-                raise _overflowed(k, n_steps, dt, rule)
-            if project is not None:
-                R = project(R)
-            out[:, k + 1] = R
-    return out.reshape((*shape, n_steps + 1, 3, 3))
-
-
-def _require_near_rotation(det, frobenius, scale, name, shape=()):
+def _require_near_rotation(det, frobenius, scale, name):
     """Raise unless every det M > 0 and relative volume det M / (|M|_F^2/3)^(3/2) >= MIN_VOLUME; ``det`` and
-    ``frobenius`` are those of M divided by its largest entry ``scale`` (arrays of one size, reshaped to ``shape``)."""
-    det, frobenius, scale = (np.asarray(a, dtype=float).reshape(shape) for a in (det, frobenius, scale))
+    ``frobenius`` are those of M divided by its largest entry ``scale`` (floats, or arrays of the batch shape)."""
+    det, frobenius, scale = (np.asarray(a, dtype=float) for a in (det, frobenius, scale))
     with np.errstate(divide="ignore", invalid="ignore"):  # M = 0 (|M|_F = 0, det M = 0) has volume 0
         volume = np.where(frobenius > 0, det / (frobenius * frobenius / 3) ** 1.5, 0.0)
     if volume.size == 0 or volume.min() >= MIN_VOLUME:
@@ -462,10 +384,9 @@ def _require_near_rotation(det, frobenius, scale, name, shape=()):
                      f"{volume[index]:.3g} (1 for a rotation); expected at least {MIN_VOLUME:g}")
 
 
-def _require_finite_turns(omega, dt):
+def _require_finite_turns(path, omega, dt):
     """Raise unless dt times every rate is a finite vector (its norm below float64's range)."""
-    with np.errstate(over="ignore"):
-        largest = np.abs(omega).max(initial=0.0) * abs(dt) * 2.0  # 2 > √3 bounds the norm from the largest entry
+    largest = path.largest_magnitude(omega) * abs(dt) * 2.0  # 2 > √3 bounds the norm from the largest entry
     if not math.isfinite(largest):
         raise ValueError("dt times omega overflows float64: its norm must be below 1e308")
 

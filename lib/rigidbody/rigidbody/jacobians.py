@@ -4,19 +4,18 @@ For R(t) = e^{[φ(t)]}, ω_s = J_l(φ) φ̇ and ω_b = J_r(φ) φ̇ (book eq. eq
 J_l(φ) = I + (1 - cos θ)/θ² [φ] + (θ - sin θ)/θ³ [φ]² and J_r(φ) = J_l(-φ) = J_l(φ)^T
 (eq-left-jacobian, eq-right-jacobian), θ = |φ|. Their inverses (eq-jacobian-inverse) turn an
 angular velocity back into the rate of the exponential coordinates; they grow without bound
-as θ nears 2π, where det J_l = 2 (1 - cos θ)/θ² vanishes (eq-jacobian-det). ``_one`` writes each
+as θ nears 2π, where det J_l = 2 (1 - cos θ)/θ² vanishes (eq-jacobian-det). ``formulas`` writes each
 formula for one vector; ``_batch`` computes the same over a batch.
 """
 
-import math
-
 import numpy as np
 
-from . import _batch, _one
-from ._validate import as_vectors, components, matrix, norm_overflows, require_finite, vector_norms
+from ._dispatch import MATRIX, ROTATION_VECTOR, one_or_batch
+from ._validate import all_finite
 
 
-def left_jacobian(phi):
+@one_or_batch(MATRIX, phi=ROTATION_VECTOR)
+def left_jacobian(path, phi):
     r"""The left Jacobian :math:`J_l(\phi)`, with :math:`\omega_s = J_l(\phi)\,\dot\phi` for :math:`R = e^{[\phi]}` (:eq:`eq-left-jacobian`).
 
     :math:`J_l(\phi) = I + \frac{1 - \cos\theta}{\theta^2}[\phi] + \frac{\theta - \sin\theta}{\theta^3}[\phi]^2`
@@ -27,23 +26,20 @@ def left_jacobian(phi):
 
     Parameters
     ----------
-    phi : array_like, shape (3,) or (..., 3)
-        Exponential coordinates :math:`\phi = \hat\omega\theta`, or a batch of them.
+    %(param_phi)s
 
     Returns
     -------
-    ndarray, shape (3, 3) or (..., 3, 3)
+    %(returns_matrix)s
 
     Raises
     ------
     ValueError
-        If ``phi`` is not real, not of shape (..., 3), has a NaN or infinite entry, or its norm
-        overflows float64.
+        %(raises_phi)s
 
     Notes
     -----
-    One vector takes the one-item path (``_one.left_jacobian``, Python floats); a batch the
-    vectorised one (``_batch.left_jacobian``). :math:`\det J_l = 2(1 - \cos\theta)/\theta^2`
+    %(paths)s :math:`\det J_l = 2(1 - \cos\theta)/\theta^2`
     (:eq:`eq-jacobian-det`) vanishes at :math:`\theta = 2\pi`.
 
     Examples
@@ -57,22 +53,22 @@ def left_jacobian(phi):
            [ 0.6366,  0.6366,  0.    ],
            [ 0.    ,  0.    ,  1.    ]])
     """
-    return _jacobian(phi, _one.left_jacobian, _batch.left_jacobian, sign=1.0)
+    return path.left_jacobian(phi)
 
 
-def right_jacobian(phi):
+@one_or_batch(MATRIX, phi=ROTATION_VECTOR)
+def right_jacobian(path, phi):
     r"""The right Jacobian :math:`J_r(\phi) = J_l(\phi)^{\mathsf T}`, with :math:`\omega_b = J_r(\phi)\,\dot\phi` (:eq:`eq-right-jacobian`).
 
     :math:`J_r(\phi) = J_l(-\phi)`: the same coefficients, the sign of :math:`[\phi]` reversed.
 
     Parameters
     ----------
-    phi : array_like, shape (3,) or (..., 3)
-        Exponential coordinates, or a batch of them.
+    %(param_phi)s
 
     Returns
     -------
-    ndarray, shape (3, 3) or (..., 3, 3)
+    %(returns_matrix)s
 
     Raises
     ------
@@ -81,8 +77,7 @@ def right_jacobian(phi):
 
     Notes
     -----
-    One vector takes the one-item path (``_one.right_jacobian``, Python floats); a batch the
-    vectorised left Jacobian of :math:`-\phi`.
+    %(paths)s
 
     Examples
     --------
@@ -91,10 +86,11 @@ def right_jacobian(phi):
     >>> bool(np.allclose(right_jacobian(phi), left_jacobian(phi).T, rtol=0, atol=1e-15))
     True
     """
-    return _jacobian(phi, _one.right_jacobian, _batch.left_jacobian, sign=-1.0)
+    return path.right_jacobian(phi)
 
 
-def left_jacobian_inverse(phi):
+@one_or_batch(MATRIX, phi=ROTATION_VECTOR)
+def left_jacobian_inverse(path, phi):
     r"""The inverse :math:`J_l(\phi)^{-1}`, with :math:`\dot\phi = J_l(\phi)^{-1}\omega_s` (:eq:`eq-jacobian-inverse`).
 
     :math:`J_l^{-1} = I - \frac{1}{2}[\phi] + \Big(\frac{1}{\theta^2} - \frac{1 + \cos\theta}{2\theta\sin\theta}\Big)[\phi]^2`,
@@ -105,12 +101,11 @@ def left_jacobian_inverse(phi):
 
     Parameters
     ----------
-    phi : array_like, shape (3,) or (..., 3)
-        Exponential coordinates, or a batch of them.
+    %(param_phi)s
 
     Returns
     -------
-    ndarray, shape (3, 3) or (..., 3, 3)
+    %(returns_matrix)s
 
     Raises
     ------
@@ -120,8 +115,7 @@ def left_jacobian_inverse(phi):
 
     Notes
     -----
-    One vector takes the one-item path (``_one.left_jacobian_inverse``, Python floats); a batch the
-    vectorised one (``_batch.left_jacobian_inverse``).
+    %(paths)s
 
     Examples
     --------
@@ -132,20 +126,20 @@ def left_jacobian_inverse(phi):
     >>> bool(np.abs(left_jacobian_inverse([0.0, 0.0, 2 * np.pi - 1e-6])).max() > 1e6)
     True
     """
-    return _jacobian(phi, _one.left_jacobian_inverse, _batch.left_jacobian_inverse, sign=1.0, inverse=True)
+    return _finite_inverse(path, path.left_jacobian_inverse(phi), phi)
 
 
-def right_jacobian_inverse(phi):
+@one_or_batch(MATRIX, phi=ROTATION_VECTOR)
+def right_jacobian_inverse(path, phi):
     r"""The inverse :math:`J_r(\phi)^{-1} = J_l(-\phi)^{-1}`, with :math:`\dot\phi = J_r(\phi)^{-1}\omega_b` (:eq:`eq-jacobian-inverse`).
 
     Parameters
     ----------
-    phi : array_like, shape (3,) or (..., 3)
-        Exponential coordinates, or a batch of them.
+    %(param_phi)s
 
     Returns
     -------
-    ndarray, shape (3, 3) or (..., 3, 3)
+    %(returns_matrix)s
 
     Raises
     ------
@@ -154,8 +148,7 @@ def right_jacobian_inverse(phi):
 
     Notes
     -----
-    One vector takes the one-item path (``_one.right_jacobian_inverse``, Python floats); a batch the
-    vectorised inverse left Jacobian of :math:`-\phi`.
+    %(paths)s
 
     Examples
     --------
@@ -164,29 +157,16 @@ def right_jacobian_inverse(phi):
     >>> bool(np.allclose(right_jacobian_inverse(phi) @ right_jacobian(phi), np.eye(3), rtol=0, atol=1e-15))
     True
     """
-    return _jacobian(phi, _one.right_jacobian_inverse, _batch.left_jacobian_inverse, sign=-1.0, inverse=True)
+    return _finite_inverse(path, path.right_jacobian_inverse(phi), phi)
 
 
-def _jacobian(phi, one_item, batch, sign, inverse=False):
-    """The checks shared by the four Jacobians, then ``one_item(x, y, z)`` or ``batch(sign * phi)``."""
-    phi = as_vectors(phi, "phi")
-    if phi.ndim == 1:
-        x, y, z = components(phi, "phi")
-        if math.isinf(math.hypot(x, y, z)):
-            raise norm_overflows("phi")
-        J = one_item(x, y, z)
-        if inverse and not all(map(math.isfinite, J)):
-            raise _inverse_overflows(math.hypot(x, y, z))
-        return matrix(J)
-    require_finite(phi, "phi")
-    flat = phi.reshape(-1, 3)
-    theta = vector_norms(flat)
-    if np.isinf(theta).any():
-        raise norm_overflows("phi")
-    J = batch(sign * flat)
-    if inverse and not np.isfinite(J).all():
-        raise _inverse_overflows(theta[~np.isfinite(J).all(axis=(1, 2))].max())
-    return J.reshape((*phi.shape, 3))
+def _finite_inverse(path, J, phi):
+    """J, once every entry of it is finite (else the ValueError naming the largest such |phi|)."""
+    if not all_finite(J):
+        theta = np.asarray(path.norm(phi))
+        overflowed = ~np.isfinite(np.reshape(J, (*theta.shape, 9))).all(axis=-1)
+        raise _inverse_overflows(theta[overflowed].max())
+    return J
 
 
 def _inverse_overflows(theta):

@@ -12,8 +12,8 @@ import matplotlib.image
 import matplotlib.pyplot as plt
 import numpy as np
 
-from ._validate import as_matrices, as_vectors, require_finite
-from .exponential import _unit_axes, exp3
+from ._validate import as_matrices, as_vectors, require_finite, unit_axes
+from .exponential import exp3
 
 AXIS_COLORS = ("tab:red", "tab:green", "tab:blue")
 STILL_NOTE = "the animation plays in the HTML edition."  # ends the caption of an animation's still
@@ -90,7 +90,7 @@ def rotation_path(axis, p0, theta_max=2 * np.pi, n_points=120):
            [ 0.,  1.,  0.],
            [-1.,  0.,  0.]])
     """
-    omega_hat = _unit_axes(axis)
+    omega_hat = unit_axes(axis)
     p0 = _finite(as_vectors(p0, "p0"), "p0")
     thetas = np.linspace(0.0, theta_max, n_points)
     return exp3(omega_hat * thetas[:, None]) @ p0

@@ -1,15 +1,18 @@
-"""The one-item path: the book's formulas for one vector or one 3x3 matrix, in plain Python floats.
+"""The book's formulas on plain Python floats, as the chapters write them.
 
-This is what a call with one item runs (a 3-vector, a 3x3 matrix: the common call from the
-chapters, the exercises and a prompt), and it is the readable reference for the vectorised
-kernels of ``_batch.py``, which compute the same formulas over a batch. tests/rigidbody/test_rigidbody_paths.py
-holds the two paths to each other. Each function is the equation it cites, written as the
-chapter writes it, plus only what floating point needs.
+Each function is the equation it cites (its label, e.g. eq-rodrigues, is the one the chapter
+displays), written line by line as the chapter derives it, plus only what floating point needs.
+Read them beside the chapters, or call them on floats of your own:
 
-Conventions: a vector arrives as its components ``x, y, z``; a matrix as the tuple of its nine
-entries row by row, ``R = (r11, r12, r13, r21, r22, r23, r31, r32, r33)``; matrices are returned
-the same way. Inputs are already checked for shape and finiteness (``_validate.py``); the public
-function turns the result into a numpy array.
+>>> skew((1.0, 2.0, 3.0))
+(0.0, -3.0, 2.0, 3.0, 0.0, -1.0, -2.0, 1.0, 0.0)
+
+A vector is a tuple of its components ``(x, y, z)``, a quaternion ``(q0, q1, q2, q3)``, a matrix
+the tuple of its nine entries row by row, ``R = (r11, r12, r13, r21, r22, r23, r31, r32, r33)``;
+results come back the same way. Nothing here checks its input: the public functions of
+``rigidbody`` do (shape, finiteness, R in SO(3)), then run these on one item and the same
+formulas vectorised (``_batch.py``, with the same names and parameters) on a batch.
+tests/rigidbody/test_rigidbody_paths.py holds the two to each other.
 """
 
 import math
@@ -20,12 +23,13 @@ IDENTITY = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0)
 
 # --- skew and vee: [x] y = x × y (eq-skew) --------------------------------------------------
 
-def skew(x, y, z):
+def skew(w):
     """[w] for w = (x, y, z) (eq-skew).
 
-    >>> skew(1.0, 2.0, 3.0)
+    >>> skew((1.0, 2.0, 3.0))
     (0.0, -3.0, 2.0, 3.0, 0.0, -1.0, -2.0, 1.0, 0.0)
     """
+    x, y, z = w
     return (0.0, -z, y,
             z, 0.0, -x,
             -y, x, 0.0)
@@ -34,7 +38,7 @@ def skew(x, y, z):
 def vee(W):
     """The vector of the skew part (W - W^T)/2 of W, the inverse of skew (eq-skew).
 
-    >>> vee(skew(1.0, 2.0, 3.0))
+    >>> vee(skew((1.0, 2.0, 3.0)))
     (1.0, 2.0, 3.0)
     """
     _, w12, w13, w21, _, w23, w31, w32, _ = W  # the diagonal is not used
@@ -47,7 +51,7 @@ def is_skew(W, tol):
     The root-sum-square of the six distinct entries bounds their largest, so a W it accepts
     (every skew-symmetric one) needs no more test; the others are tested entry by entry.
 
-    >>> is_skew(skew(1.0, 2.0, 3.0), 0.0), is_skew(IDENTITY, 0.5), is_skew((0.4, 0, 0, 0, 0.4, 0, 0, 0, 0.4), 0.5)
+    >>> is_skew(skew((1.0, 2.0, 3.0)), 0.0), is_skew(IDENTITY, 0.5), is_skew((0.4, 0, 0, 0, 0.4, 0, 0, 0, 0.4), 0.5)
     (True, False, True)
     """
     w11, w12, w13, w21, w22, w23, w31, w32, w33 = W
@@ -74,7 +78,7 @@ def is_orthogonal(R, tol):
 
     Entry (i, j) of R^T R is column i of R dotted with column j.
 
-    >>> is_orthogonal(IDENTITY, 0.0), is_orthogonal(skew(1.0, 0.0, 0.0), 0.5)
+    >>> is_orthogonal(IDENTITY, 0.0), is_orthogonal(skew((1.0, 0.0, 0.0)), 0.5)
     (True, False)
     """
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
@@ -114,10 +118,67 @@ def det(R):
     return r11 * (r22 * r33 - r23 * r32) - r12 * (r21 * r33 - r23 * r31) + r13 * (r21 * r32 - r22 * r31)
 
 
+def is_rotation(R, tol):
+    """True when R^T R = I and det R = 1, each within ``tol`` (eq-so3).
+
+    >>> is_rotation(IDENTITY, 1e-9), is_rotation((1.0, 0, 0, 0, 1.0, 0, 0, 0, -1.0), 1e-9)
+    (True, False)
+    """
+    return is_orthogonal(R, tol) and abs(det(R) - 1) <= tol
+
+
+def is_rotation_within(R, tol):
+    """True when R^T R = I within ``tol`` and det R > 0: R may stand for a rotation (eq-so3).
+
+    The quick test first (:func:`is_rotation_quick`), which a rotation passes in one pass.
+
+    >>> is_rotation_within(IDENTITY, 1e-6), is_rotation_within((1.0, 0, 0, 0, 1.0, 0, 0, 0, -1.0), 1e-6)
+    (True, False)
+    """
+    return is_rotation_quick(R, tol) or (is_orthogonal(R, tol) and det(R) > 0)
+
+
+def rotation_test(R):
+    """(max |R^T R - I|, det R): how far R is from SO(3), the figures an error message quotes (eq-so3).
+
+    >>> rotation_test((2.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0))
+    (3.0, 2.0)
+    """
+    return orthogonality_error(R), det(R)
+
+
+def norm(v):
+    """|v|, the length of a vector or a quaternion (math.hypot: no overflow, no underflow).
+
+    >>> norm((3.0, 4.0, 0.0))
+    5.0
+    """
+    return math.hypot(*v)
+
+
+def unit(v):
+    """v/|v| for a nonzero vector v.
+
+    >>> unit((0.0, 0.0, 2.0))
+    (0.0, 0.0, 1.0)
+    """
+    length = math.hypot(*v)
+    return tuple(c / length for c in v)
+
+
+def largest_magnitude(A):
+    """max |a| over the entries of A.
+
+    >>> largest_magnitude((1.0, -3.0, 2.0))
+    3.0
+    """
+    return max(map(abs, A))
+
+
 # --- the exponential: Rodrigues' formula (eq-rodrigues) in half angles (eq-half-angle) ---------
 
-def rot(wx, wy, wz, theta):
-    """Rot(ω̂, θ) for a unit axis ω̂ = (wx, wy, wz) and an angle θ (eq-rodrigues), in half angles.
+def rot(axis, theta):
+    """Rot(ω̂, θ) for a unit axis ω̂ = ``axis`` and an angle θ (eq-rodrigues), in half angles.
 
     Rodrigues' formula R = I + sin θ [ω̂] + (1 - cos θ) [ω̂]^2, with sin θ = 2 sin(θ/2) cos(θ/2)
     and 1 - cos θ = 2 sin^2(θ/2) (eq-half-angle), is R = I + 2c [q] + 2 [q]^2 with
@@ -125,50 +186,54 @@ def rot(wx, wy, wz, theta):
     (:func:`rotation_from_quaternion`). No 1 - cos θ is ever formed, so small angles keep every
     digit, and θ = 0 needs no special case.
 
-    >>> [round(r, 12) + 0.0 for r in rot(0.0, 0.0, 1.0, math.pi / 2)]
+    >>> [round(r, 12) + 0.0 for r in rot((0.0, 0.0, 1.0), math.pi / 2)]
     [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
     """
+    wx, wy, wz = axis
     s = math.sin(theta / 2)
-    return rotation_from_quaternion(math.cos(theta / 2), s * wx, s * wy, s * wz)
+    return rotation_from_quaternion((math.cos(theta / 2), s * wx, s * wy, s * wz))
 
 
-def rotation_from_quaternion(c, qx, qy, qz):
-    """R = I + 2c [q] + 2 [q]^2 for a unit quaternion (c, q) = (c, qx, qy, qz) (eq-rotation-from-quaternion).
+def rotation_from_quaternion(q):
+    """R = I + 2c [q⃗] + 2 [q⃗]^2 for a unit quaternion q = (c, q⃗) = (c, qx, qy, qz) (eq-rotation-from-quaternion).
 
     With [q]^2 = q q^T - |q|^2 I (eq-skew-square) its entries are R_ij = 2 q_i q_j ∓ 2c q_k off
     the diagonal and R_ii = 1 - 2 (q_j^2 + q_k^2) on it, written c^2 + q_i^2 - (q_j^2 + q_k^2)
     (equal, as c^2 + |q|^2 = 1), which is more accurate where R_ii is near -1.
 
-    >>> rotation_from_quaternion(1.0, 0.0, 0.0, 0.0) == IDENTITY
+    >>> rotation_from_quaternion((1.0, 0.0, 0.0, 0.0)) == IDENTITY
     True
     """
+    c, qx, qy, qz = q
     cc, xx, yy, zz = c * c, qx * qx, qy * qy, qz * qz
     return ((cc + xx) - (yy + zz), 2 * (qx * qy - c * qz), 2 * (qx * qz + c * qy),
             2 * (qx * qy + c * qz), (cc + yy) - (xx + zz), 2 * (qy * qz - c * qx),
             2 * (qx * qz - c * qy), 2 * (qy * qz + c * qx), (cc + zz) - (xx + yy))
 
 
-def exp3(x, y, z):
+def exp3(w):
     """e^[w] for exponential coordinates w = (x, y, z) = ω̂θ: θ = |w|, ω̂ = w/θ, then Rot(ω̂, θ) (eq-rodrigues).
 
     At θ = 0 the axis is undefined and e^[0] = I. math.hypot neither overflows nor underflows,
     and math.sin reduces any finite angle exactly, so every finite w is accurate.
 
-    >>> exp3(0.0, 0.0, 0.0) == IDENTITY
+    >>> exp3((0.0, 0.0, 0.0)) == IDENTITY
     True
     """
+    x, y, z = w
     theta = math.hypot(x, y, z)
     if theta == 0.0:
         return IDENTITY
-    return rot(x / theta, y / theta, z / theta, theta)
+    return rot((x / theta, y / theta, z / theta), theta)
 
 
-def axis_angle(x, y, z):
-    """Split w = (x, y, z) into (ω̂, θ) with θ = |w| >= 0; by convention ω̂ = (1, 0, 0) at θ = 0.
+def axis_angle(w):
+    """Split w = (x, y, z) into (ω̂, θ) with θ = |w| >= 0 (eq-exp-coordinates); by convention ω̂ = (1, 0, 0) at θ = 0.
 
-    >>> axis_angle(0.0, 0.0, 2.0)
+    >>> axis_angle((0.0, 0.0, 2.0))
     ((0.0, 0.0, 1.0), 2.0)
     """
+    x, y, z = w
     theta = math.hypot(x, y, z)
     if theta == 0.0:
         return (1.0, 0.0, 0.0), 0.0
@@ -188,7 +253,7 @@ def log3(R):
     (1 - cos θ) ω̂_j ω̂, parallel to ω̂ and well conditioned even at θ = π; v gives its sign
     (at θ = π exactly, where v carries no sign, ω̂π and -ω̂π are both correct).
 
-    >>> [round(c, 12) + 0.0 for c in log3(rot(0.0, 0.0, 1.0, 2.0))]
+    >>> [round(c, 12) + 0.0 for c in log3(rot((0.0, 0.0, 1.0), 2.0))]
     [0.0, 0.0, 2.0]
     """
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
@@ -216,7 +281,7 @@ def log3(R):
 def spatial_velocity_matrix(R, Rdot):
     """[ω_s] = Ṙ R^{-1} = Ṙ R^T (eq-omega-s): entry (i, j) is row i of Ṙ dotted with row j of R.
 
-    >>> spatial_velocity_matrix(IDENTITY, skew(0.0, 0.0, 1.0))
+    >>> spatial_velocity_matrix(IDENTITY, skew((0.0, 0.0, 1.0)))
     (0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     """
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
@@ -229,7 +294,7 @@ def spatial_velocity_matrix(R, Rdot):
 def transpose_product(A, B):
     """A^T B: entry (i, j) is column i of A dotted with column j of B.
 
-    >>> transpose_product(IDENTITY, skew(0.0, 0.0, 1.0))
+    >>> transpose_product(IDENTITY, skew((0.0, 0.0, 1.0)))
     (0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     """
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = A
@@ -262,7 +327,7 @@ def is_rotation_quick(R, tol):
 def product(A, B):
     """A B: entry (i, j) is row i of A dotted with column j of B.
 
-    >>> product(skew(0.0, 0.0, 1.0), skew(0.0, 0.0, 1.0))
+    >>> product(skew((0.0, 0.0, 1.0)), skew((0.0, 0.0, 1.0)))
     (-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0)
     """
     a11, a12, a13, a21, a22, a23, a31, a32, a33 = A
@@ -278,7 +343,7 @@ def rate_product(R, w, body):
     """R[ω] (``body``: row i of R[ω] is row i of R crossed with ω) or [ω]R (else: column j of
     [ω]R is ω crossed with column j of R), the right-hand side of Ṙ = R[ω_b] = [ω_s]R (eq-kinematics).
 
-    >>> rate_product(IDENTITY, (0.0, 0.0, 1.0), True) == skew(0.0, 0.0, 1.0)
+    >>> rate_product(IDENTITY, (0.0, 0.0, 1.0), True) == skew((0.0, 0.0, 1.0))
     True
     """
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
@@ -317,7 +382,7 @@ def exp_step(R, w, dt, body):
     [0.0, -1.0, 0.0]
     """
     x, y, z = w
-    turn = exp3(x * dt, y * dt, z * dt)
+    turn = exp3((x * dt, y * dt, z * dt))
     return product(R, turn) if body else product(turn, R)
 
 
@@ -355,6 +420,17 @@ def cofactors(M):
 def frobenius(M):
     """|M|_F, the root of the sum of the squared entries (math.hypot: no overflow, no underflow)."""
     return math.hypot(*M)
+
+
+def scaled_by_largest(M):
+    """(M/m, m) with m = max |M_ij| (M itself where M = 0): a scaling that changes neither the
+    polar factor nor Gram-Schmidt, and keeps every product of entries in float range.
+
+    >>> scaled_by_largest((2.0, 0.0, 0.0, 0.0, 4.0, 0.0, 0.0, 0.0, 1.0))[1]
+    4.0
+    """
+    largest = max(map(abs, M))
+    return (tuple(m / largest for m in M) if largest > 0 else M), largest
 
 
 #: Newton's iteration for the polar factor drops its scaling once an iteration changes X by less than this.
@@ -414,7 +490,7 @@ def gram_schmidt(M):
 def rotation_distance(R1, R2):
     """The angle θ in [0, π] of the relative rotation R_1^T R_2 = e^{[ω̂]θ}: |log3(R_1^T R_2)| (eq-distance-trace).
 
-    >>> round(rotation_distance(IDENTITY, rot(0.0, 0.0, 1.0, 2.0)), 12)
+    >>> round(rotation_distance(IDENTITY, rot((0.0, 0.0, 1.0), 2.0)), 12)
     2.0
     """
     return math.hypot(*log3(transpose_product(R1, R2)))
@@ -423,12 +499,12 @@ def rotation_distance(R1, R2):
 def slerp(R1, R2, s):
     """R(s) = R_1 e^{[ω̂] s θ}, the geodesic from R_1 (s = 0) to R_2 (s = 1), with ω̂θ = log3(R_1^T R_2) (eq-slerp).
 
-    >>> [round(r, 12) + 0.0 for r in slerp(IDENTITY, rot(0.0, 0.0, 1.0, 2.0), 0.5)] == [
-    ...     round(r, 12) + 0.0 for r in rot(0.0, 0.0, 1.0, 1.0)]
+    >>> [round(r, 12) + 0.0 for r in slerp(IDENTITY, rot((0.0, 0.0, 1.0), 2.0), 0.5)] == [
+    ...     round(r, 12) + 0.0 for r in rot((0.0, 0.0, 1.0), 1.0)]
     True
     """
     x, y, z = log3(transpose_product(R1, R2))
-    return product(R1, exp3(s * x, s * y, s * z))
+    return product(R1, exp3((s * x, s * y, s * z)))
 
 
 # --- the derivative of the exponential: J_l, J_r and their inverses (eq-left-jacobian, eq-jacobian-inverse) ---
@@ -498,12 +574,13 @@ def one_minus_half_cot(theta):
     return 1.0 - half * math.cos(half) / math.sin(half)
 
 
-def identity_plus(ux, uy, uz, a, b):
+def identity_plus(u, a, b):
     """I + a [u] + b [u]^2 for a unit vector u = (ux, uy, uz), with [u]^2 = u u^T - I (eq-skew-square).
 
-    >>> identity_plus(0.0, 0.0, 1.0, 1.0, 0.0) == (1.0, -1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0)
+    >>> identity_plus((0.0, 0.0, 1.0), 1.0, 0.0) == (1.0, -1.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0)
     True
     """
+    ux, uy, uz = u
     bxy, bxz, byz = b * ux * uy, b * ux * uz, b * uy * uz
     ax, ay, az = a * ux, a * uy, a * uz
     return (1.0 - b * (uy * uy + uz * uz), bxy - az, bxz + ay,
@@ -511,50 +588,54 @@ def identity_plus(ux, uy, uz, a, b):
             bxz - ay, byz + ax, 1.0 - b * (ux * ux + uy * uy))
 
 
-def left_jacobian(x, y, z):
+def left_jacobian(phi):
     """J_l(φ) = I + (1 - cos θ)/θ^2 [φ] + (θ - sin θ)/θ^3 [φ]^2 for φ = (x, y, z), θ = |φ| (eq-left-jacobian).
 
     Written with u = φ/θ as I + A [u] + B [u]^2, A = 2 sin^2(θ/2)/θ, B = 1 - sin θ/θ; J_l(0) = I.
 
-    >>> [round(j, 12) + 0.0 for j in left_jacobian(0.0, 0.0, math.pi)]
+    >>> [round(j, 12) + 0.0 for j in left_jacobian((0.0, 0.0, math.pi))]
     [0.0, -0.636619772368, 0.0, 0.636619772368, 0.0, 0.0, 0.0, 0.0, 1.0]
     """
+    x, y, z = phi
     theta = math.hypot(x, y, z)
     if theta == 0.0:
         return IDENTITY
-    return identity_plus(x / theta, y / theta, z / theta, 2 * math.sin(theta / 2) ** 2 / theta, one_minus_sinc(theta))
+    return identity_plus((x / theta, y / theta, z / theta), 2 * math.sin(theta / 2) ** 2 / theta, one_minus_sinc(theta))
 
 
-def right_jacobian(x, y, z):
+def right_jacobian(phi):
     """J_r(φ) = J_l(-φ) = J_l(φ)^T (eq-right-jacobian).
 
-    >>> right_jacobian(0.0, 0.0, 1.0) == tuple(left_jacobian(0.0, 0.0, 1.0)[i] for i in (0, 3, 6, 1, 4, 7, 2, 5, 8))
+    >>> right_jacobian((0.0, 0.0, 1.0)) == tuple(left_jacobian((0.0, 0.0, 1.0))[i] for i in (0, 3, 6, 1, 4, 7, 2, 5, 8))
     True
     """
-    return left_jacobian(-x, -y, -z)
+    x, y, z = phi
+    return left_jacobian((-x, -y, -z))
 
 
-def left_jacobian_inverse(x, y, z):
+def left_jacobian_inverse(phi):
     """J_l(φ)^{-1} = I - [φ]/2 + (1/θ^2 - (1 + cos θ)/(2θ sin θ)) [φ]^2 (eq-jacobian-inverse).
 
     Written with u = φ/θ as I - (θ/2) [u] + C [u]^2, C = 1 - (θ/2) cot(θ/2); J_l(0)^{-1} = I.
 
-    >>> [round(j, 12) + 0.0 for j in left_jacobian_inverse(0.0, 0.0, math.pi)]
+    >>> [round(j, 12) + 0.0 for j in left_jacobian_inverse((0.0, 0.0, math.pi))]
     [0.0, 1.570796326795, 0.0, -1.570796326795, 0.0, 0.0, 0.0, 0.0, 1.0]
     """
+    x, y, z = phi
     theta = math.hypot(x, y, z)
     if theta == 0.0:
         return IDENTITY
-    return identity_plus(x / theta, y / theta, z / theta, -theta / 2, one_minus_half_cot(theta))
+    return identity_plus((x / theta, y / theta, z / theta), -theta / 2, one_minus_half_cot(theta))
 
 
-def right_jacobian_inverse(x, y, z):
+def right_jacobian_inverse(phi):
     """J_r(φ)^{-1} = J_l(-φ)^{-1} (eq-jacobian-inverse).
 
-    >>> right_jacobian_inverse(0.0, 0.0, 0.0) == IDENTITY
+    >>> right_jacobian_inverse((0.0, 0.0, 0.0)) == IDENTITY
     True
     """
-    return left_jacobian_inverse(-x, -y, -z)
+    x, y, z = phi
+    return left_jacobian_inverse((-x, -y, -z))
 
 
 # --- unit quaternions: q = (q_0, q_1, q_2, q_3) = (cos(θ/2), sin(θ/2) ω̂), scalar first ---------------
@@ -568,7 +649,7 @@ def quaternion_from_rotation(R):
     only to within rounding) and given the sign with q_0 > 0, or, at q_0 = 0, with its first
     nonzero component positive (scipy's canonical choice).
 
-    >>> [round(c, 12) + 0.0 for c in quaternion_from_rotation(rot(0.0, 0.0, 1.0, math.pi / 2))]
+    >>> [round(c, 12) + 0.0 for c in quaternion_from_rotation(rot((0.0, 0.0, 1.0), math.pi / 2))]
     [0.707106781187, 0.0, 0.0, 0.707106781187]
     """
     r11, r12, r13, r21, r22, r23, r31, r32, r33 = R
@@ -595,35 +676,39 @@ def quaternion_from_rotation(R):
     return tuple(c * scale for c in q)
 
 
-def quaternion_product(p0, p1, p2, p3, q0, q1, q2, q3):
+def quaternion_product(p, q):
     """p ⊗ q = (p_0 q_0 - p⃗·q⃗, p_0 q⃗ + q_0 p⃗ + p⃗ × q⃗) (eq-quaternion-product).
 
-    >>> quaternion_product(0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)  # i j = k
+    >>> quaternion_product((0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 1.0, 0.0))  # i j = k
     (0.0, 0.0, 0.0, 1.0)
     """
+    p0, p1, p2, p3 = p
+    q0, q1, q2, q3 = q
     return (p0 * q0 - (p1 * q1 + p2 * q2 + p3 * q3),
             p0 * q1 + q0 * p1 + (p2 * q3 - p3 * q2),
             p0 * q2 + q0 * p2 + (p3 * q1 - p1 * q3),
             p0 * q3 + q0 * p3 + (p1 * q2 - p2 * q1))
 
 
-def quaternion_conjugate(q0, q1, q2, q3):
+def quaternion_conjugate(q):
     """q* = (q_0, -q⃗), the inverse of a unit quaternion: the rotation R^T (eq-quaternion-product).
 
-    >>> quaternion_conjugate(1.0, 2.0, 3.0, 4.0)
+    >>> quaternion_conjugate((1.0, 2.0, 3.0, 4.0))
     (1.0, -2.0, -3.0, -4.0)
     """
+    q0, q1, q2, q3 = q
     return q0, -q1, -q2, -q3
 
 
 # --- Euler angles ZYX: R = Rot(z, α) Rot(y, β) Rot(x, γ) (eq-euler-zyx) ---------------------------
 
-def rotation_from_euler_zyx(alpha, beta, gamma):
-    """R = Rot(ẑ, α) Rot(ŷ, β) Rot(x̂, γ), entry by entry (eq-euler-zyx).
+def rotation_from_euler_zyx(angles):
+    """R = Rot(ẑ, α) Rot(ŷ, β) Rot(x̂, γ) for angles = (α, β, γ), entry by entry (eq-euler-zyx).
 
-    >>> [round(r, 12) + 0.0 for r in rotation_from_euler_zyx(math.pi / 2, 0.0, 0.0)]
+    >>> [round(r, 12) + 0.0 for r in rotation_from_euler_zyx((math.pi / 2, 0.0, 0.0))]
     [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
     """
+    alpha, beta, gamma = angles
     ca, sa, cb, sb, cg, sg = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta), math.cos(gamma), math.sin(gamma)
     return (ca * cb, ca * sb * sg - sa * cg, ca * sb * cg + sa * sg,
             sa * cb, sa * sb * sg + ca * cg, sa * sb * cg - ca * sg,
@@ -637,7 +722,7 @@ def euler_zyx_from_rotation(R):
     whose entries are of order 1 even at gimbal lock, so that (α, β, γ) always rebuilds R. At
     gimbal lock (r11 = r21 = 0, β = ±π/2) only α ∓ γ is determined; then α = 0.
 
-    >>> [round(a, 12) + 0.0 for a in euler_zyx_from_rotation(rotation_from_euler_zyx(0.1, 0.2, 0.3))]
+    >>> [round(a, 12) + 0.0 for a in euler_zyx_from_rotation(rotation_from_euler_zyx((0.1, 0.2, 0.3)))]
     [0.1, 0.2, 0.3]
     """
     r11, r12, r13, r21, r22, r23, r31, _, _ = R
@@ -648,14 +733,15 @@ def euler_zyx_from_rotation(R):
     return alpha, beta, gamma
 
 
-def euler_zyx_rate_map(alpha, beta, gamma, frame):
+def euler_zyx_rate_map(angles, frame):
     """E_s (frame "s") or E_b (frame "b"), with ω_s = E_s (α̇, β̇, γ̇) and ω_b = E_b (α̇, β̇, γ̇) (eq-euler-rates-s, eq-euler-rates-b).
 
     The columns of E_s are ẑ, the y-axis after Rot(ẑ, α) and the x-axis after Rot(ẑ, α) Rot(ŷ, β).
 
-    >>> euler_zyx_rate_map(0.0, 0.0, 0.0, "s")
+    >>> euler_zyx_rate_map((0.0, 0.0, 0.0), "s")
     (0.0, -0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, -0.0)
     """
+    alpha, beta, gamma = angles
     ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
     if frame == "s":
         return (0.0, -sa, ca * cb,
