@@ -18,5 +18,6 @@ parts:
   - caption: Back matter
     chapters:
       - file: running-exercises
+      - file: instructors
       - file: library
       - file: bibliography
