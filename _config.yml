@@ -1,6 +1,6 @@
 # Jupyter Book 1.x configuration. Build: `make book` (jupyter-book build . -W -n --keep-going).
 title: "Rotations in Robotics: An Executable Textbook"
-author: The Rotations Book authors
+author: The Rotations in Robotics authors
 copyright: "2026"
 logo: ""
 only_build_toc_files: true

@@ -4,7 +4,10 @@ myst-nb writes the notebook of every MyST notebook page to ``<outdir>/../jupyter
 sphinx-book-theme adds a ".ipynb" entry to the download menu when the page context names an
 ``ipynb_source`` under ``_sources/``. This extension writes the notebook there, with its outputs,
 and names it, so the download works in every build (``make book``, a private ``--path-output``
-build, the benchmark).
+build, the benchmark). The theme copies the notebook itself only when a launch button (Binder,
+Colab) is configured (sphinx-book-theme's ``header_buttons/launch.py``), and this book, which
+works offline, configures none. The executed notebook comes from :func:`booktie.sphinx.executed_notebook`,
+which also restores outputs that myst-nb took from jupyter-cache.
 """
 
 from pathlib import Path

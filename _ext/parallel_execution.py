@@ -5,6 +5,10 @@ other. On ``env-before-read-docs`` this extension runs those that have no cached
 processes (one per core) and stores them in the same jupyter-cache, so that myst-nb then finds
 them there. A notebook that fails here is left alone: myst-nb runs it itself and reports the
 error as usual, so a failing cell still fails the build with its traceback.
+
+Upstream: Jupyter Book 1 has no ``-j`` (jupyter-book issue #1735,
+https://github.com/jupyter-book/jupyter-book/issues/1735); MyST-NB itself is parallel-safe under
+``sphinx-build -j``. Delete this extension when ``jupyter-book build`` passes a job count on.
 """
 
 import multiprocessing

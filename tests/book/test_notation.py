@@ -170,3 +170,15 @@ def test_the_notation_page_prints_the_table_and_its_symbols_parse():
                 continue  # sets and the names of groups: not expressions
             for piece in pieces(tex):
                 parse_equation(piece)
+
+
+def test_the_book_reads_its_own_notation_with_the_callables_its_table_prints():
+    from booktie.reader import VOCABULARY
+    from rotations_book.notation import ROTATIONS
+
+    assert all(entry.defines is not None for entry in ROTATIONS), "each row of the book's own notation defines it"
+    defined = {(e.defines.kind, e.defines.name): e.defines.value for e in ROTATIONS}
+    assert set(ROTATIONS) <= set(VOCABULARY.table)
+    assert VOCABULARY.functions == {name: value for (kind, name), value in defined.items() if kind == "function"}
+    assert VOCABULARY.operators == {name: value for (kind, name), value in defined.items() if kind == "operator"}
+    assert VOCABULARY.bracket is defined["bracket", "[x]"] and VOCABULARY.conjugate is defined["conjugate", "^*"]

@@ -21,8 +21,9 @@ import urllib.request
 from pathlib import Path
 
 import pytest
+from packaging.utils import canonicalize_name as canonical_name
 
-from grading.gradescope import canonical_name, read_pins
+from grading.authoring.gradescope import read_pins
 
 ROOT = Path(__file__).resolve().parents[2]
 LAB = ROOT / ".venv-lab"
@@ -32,11 +33,13 @@ NOTIFICATION = "@jupyterlab/apputils-extension:notification"
 EXTENSION_MANAGER = "@jupyterlab/extensionmanager-extension:plugin"
 ALLOW_ROOT = ["--allow-root"] if os.geteuid() == 0 else []
 
-STUDENT_PACKAGES = {"jupyterlab", "numpy", "sympy", "matplotlib", "ipykernel", "rotations-book"}
+STUDENT_PACKAGES = {"jupyterlab", "numpy", "sympy", "matplotlib", "ipykernel", "rigidbody", "rotations-grader"}
+#: the book's own packages, installed from lib/ as copies
+BOOK_PACKAGES = {"rigidbody": "./lib/rigidbody[plot]", "rotations-grader": "./lib/grading"}
 AUTHOR_TOOLS = {"jupyter-book", "sphinx", "selenium", "pytest", "ruff", "scipy", "modern-robotics", "pytransform3d",
                 "transforms3d", "spatialmath-python", "hypothesis", "nbval"}
-#: installed in .venv-lab but pinned elsewhere: the venv's own installers (pip: the Makefile), and lib/ itself
-UNPINNED = {"pip", "setuptools", "rotations-book"}
+#: installed in .venv-lab but pinned elsewhere: the venv's own installers (pip: the Makefile), and the book's packages
+UNPINNED = {"pip", "setuptools", *BOOK_PACKAGES}
 
 #: appended to the executed copies: which Python the kernel is, and where its self-check comes from
 WHICH_KERNEL = 'import sys, grading\nprint("sys.prefix:", sys.prefix)\nprint("grading:", grading.__file__)'
@@ -72,11 +75,13 @@ def test_requirements_student_pins_exactly_the_versions_of_requirements_txt():
     lines = [line.split("#", 1)[0].strip() for line in (ROOT / "requirements-student.txt").read_text(encoding="utf-8").splitlines()]
     lines = [line for line in lines if line]
     assert "-c constraints.txt" in lines, "requirements-student.txt must take its transitive pins from constraints.txt (-c constraints.txt)"
-    assert "./lib" in lines, "requirements-student.txt must install the book's package, not editable, as ./lib"
-    loose = [line for line in lines if line not in ("-c constraints.txt", "./lib") and not re.fullmatch(r"[A-Za-z0-9_.-]+==[^=<>~!,;\s]+", line)]
+    for path in BOOK_PACKAGES.values():
+        assert path in lines, f"requirements-student.txt must install the book's package, not editable, as {path}"
+    loose = [line for line in lines if line not in ("-c constraints.txt", *BOOK_PACKAGES.values())
+             and not re.fullmatch(r"[A-Za-z0-9_.-]+==[^=<>~!,;\s]+", line)]
     assert not loose, f"requirements-student.txt: these lines are not exact `name==version` pins: {loose}"
     student, author = read_pins(ROOT / "requirements-student.txt"), read_pins(ROOT / "requirements.txt")
-    assert set(student) == STUDENT_PACKAGES - {"rotations-book"}, f"requirements-student.txt pins {sorted(student)}"
+    assert set(student) == STUDENT_PACKAGES - set(BOOK_PACKAGES), f"requirements-student.txt pins {sorted(student)}"
     differ = {name: (version, author.get(name)) for name, version in student.items() if author.get(name) != version}
     assert not differ, f"requirements-student.txt and requirements.txt pin different versions (student, author): {differ}"
 
@@ -90,8 +95,9 @@ def test_the_student_venv_has_the_notebook_packages_all_pinned_and_no_author_too
     assert not missing, f"{LAB} lacks {sorted(missing)}: run `make lab-setup`"
     author = AUTHOR_TOOLS & set(installed)
     assert not author, f"{LAB} holds author tools a student does not need: {sorted(author)} (requirements-student.txt pulls them in)"
-    editable = installed["rotations-book"].get("editable_project_location")
-    assert editable is None, f"rotations-book is installed editable (from {editable}); requirements-student.txt must install ./lib as a copy"
+    for name, path in BOOK_PACKAGES.items():
+        editable = installed[name].get("editable_project_location")
+        assert editable is None, f"{name} is installed editable (from {editable}); requirements-student.txt must install {path} as a copy"
     pinned = read_pins(ROOT / "constraints.txt") | read_pins(ROOT / "requirements-student.txt")
     unpinned = sorted(f"{name}=={p['version']}" for name, p in installed.items() if name not in pinned and name not in UNPINNED)
     assert not unpinned, f"{LAB} holds packages that constraints.txt does not pin: {unpinned} (add their exact pins there)"

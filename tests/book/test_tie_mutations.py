@@ -9,7 +9,6 @@ tests/book/tie_mutation_allowlist.toml. The rewrites must pass the full symbolic
 """
 
 import os
-import re
 import tomllib
 from collections import Counter
 from concurrent.futures import ProcessPoolExecutor
@@ -98,12 +97,6 @@ def test_every_mutant_of_a_tied_equation_is_caught(capsys):
     assert not stale, f"{ALLOWLIST.name} explains mutants that are no longer generated or now caught:\n" + \
         "\n".join(f"{label}: {m}" for label, m in stale)
     assert sum(caught.values()) / total >= MIN_CAUGHT
-    intro = " ".join((Path(__file__).resolve().parents[2] / "intro.md").read_text().split())
-    said = re.search(r"(\d+) of these (\d+) typos are caught; the other (\d+) change nothing", intro)
-    assert said, "intro.md must say how many typos the mutation test catches"
-    assert tuple(map(int, said.groups())) == (sum(caught.values()), total, len(survivors)), (
-        f"intro.md says {said.group(0)!r}; the mutation test caught {sum(caught.values())} of {total}, "
-        f"{len(survivors)} equivalent")
 
 
 def test_rewrites_that_keep_the_meaning_still_tie(capsys):

@@ -3,7 +3,7 @@ coverage is printed; and a record, made again from the executed chapter, ties it
 catches a flipped sign.
 
 That every display's TeX as the chapters show it now still ties is the build's to check: a chapter
-ties each display when it runs, and _ext/tied_equations.py ties again, from the records, every
+ties each display when it runs, and booktie.sphinx ties again, from the records, every
 display whose TeX changed while its code did not (so the chapter was not run again), failing the
 `-W` build that `make test` runs first. Doing it again here cost about 110 s and could fail only
 where the build had."""
@@ -11,10 +11,12 @@ where the build had."""
 import re
 
 import pytest
+from bs4 import BeautifulSoup
 
 from booktie.errors import TieError
 from booktie.records import from_record
 from booktie.sources import display_equations
+from tests.support.book import HTML
 from tests.support.tied_book import CHAPTERS, ROOT, book, tied_equations
 
 #: The share of display equations that must be tied (the rest declared untied, with a reason).
@@ -53,13 +55,16 @@ def test_every_display_equation_is_tied_or_declared_untied(capsys):
     assert tied / total >= MIN_TIED, f"only {tied} of {total} display equations are tied (at least {MIN_TIED:.0%} must be)"
 
 
-def test_the_introduction_says_how_many_equations_are_tied():
-    intro = " ".join((ROOT / "intro.md").read_text().split())
-    said = re.search(r"Of the book's (\d+) displayed equations, (\d+) are tied to their checks this way; the other (\d+)", intro)
-    assert said, "intro.md must say how many displayed equations are tied"
+def test_the_introduction_prints_the_counts_the_records_give():
+    """intro.md's counts are {tiecount} roles, filled in by the build from the tie records."""
+    source = (ROOT / "intro.md").read_text()
+    assert re.search(r"\{tiecount\}`tied`", source), "intro.md must count the tied equations with {tiecount}, not by hand"
+    page = " ".join(BeautifulSoup((HTML / "intro.html").read_text(), "html.parser").get_text().split())
+    said = re.search(r"Of the book's (\d+) numbered equations, (\d+) are checked this way\. The other (\d+)", page)
+    assert said, "the built intro.html must say how many numbered equations are checked"
     _, tied, untied, total, _ = coverage()
     assert tuple(map(int, said.groups())) == (total, tied, untied), (
-        f"intro.md says {said.group(0)!r}; the book has {total} displayed equations, {tied} tied, {untied} untied")
+        f"intro.html says {said.group(0)!r}; the book has {total} labelled display equations, {tied} tied, {untied} untied")
 
 
 def test_a_record_ties_again_and_catches_a_flipped_sign():

@@ -23,6 +23,7 @@ Matrix([
 2
 """
 
+import inspect
 from dataclasses import dataclass, field, fields, is_dataclass, replace
 from fractions import Fraction
 from functools import cache
@@ -612,7 +613,14 @@ _SCALAR_FUNCTIONS = {"sin": sp.sin, "cos": sp.cos, "tan": sp.tan, "exp": sp.exp,
 
 def _matrix_function(name, args):
     if name in VOCABULARY.functions:
-        return VOCABULARY.functions[name](*args)
+        function = VOCABULARY.functions[name]
+        try:
+            inspect.signature(function).bind(*args)
+        except TypeError as exc:
+            raise NotationError(f"\\operatorname{{{name}}} got {len(args)} argument(s): {exc}") from None
+        return function(*args)
+    if name not in ("diag", "atan2", "tr", "det", *_SCALAR_FUNCTIONS):
+        raise NotationError(f"the book's notation does not define the function {name!r}")
     if name == "diag":
         return sp.diag(*args)
     if name == "atan2":
@@ -623,11 +631,9 @@ def _matrix_function(name, args):
         if not (_is_matrix(arg) and arg.rows == arg.cols):
             raise NotationError(f"\\operatorname{{{name}}} needs a square matrix; got {shape(arg)}")
         return arg.trace() if name == "tr" else _determinant(arg)
-    if name in _SCALAR_FUNCTIONS:
-        if _is_matrix(arg):
-            raise NotationError(f"\\{name} of {shape(arg)}: write e^{{...}} for the matrix exponential")
-        return _SCALAR_FUNCTIONS[name](arg)
-    raise NotationError(f"the book's notation does not define the function {name!r}")
+    if _is_matrix(arg):
+        raise NotationError(f"\\{name} of {shape(arg)}: write e^{{...}} for the matrix exponential")
+    return _SCALAR_FUNCTIONS[name](arg)
 
 
 def _exactly(args, n, name):

@@ -8,6 +8,10 @@ extension takes the tie records from the executed notebook and ties the TeX that
 shows again, wherever it differs from the TeX the record was tied to. A labelled display equation
 with no tie and no ``untied=`` declaration, or one that no longer ties, is a warning, and the
 book's ``-W`` build fails with the tie's message (label, displayed TeX, both expressions, entry).
+
+The role ``{tiecount}`what``` writes a count of the whole book into the text, taken from the same
+records, so that no sentence about the book's equations is typed by hand: ``labelled`` (labelled
+display equations), ``tied`` (tied to their checks), ``untied`` (declared untied, with a reason).
 """
 
 import importlib
@@ -48,6 +52,41 @@ def _same(a, b):
     return " ".join((a or "").split()) == " ".join((b or "").split())
 
 
+#: What {tiecount} can count.
+COUNTS = ("labelled", "tied", "untied")
+
+
+class tie_count(nodes.Inline, nodes.TextElement):  # in lower case, as docutils names its nodes
+    """A count of the whole book, filled in once every page has been read."""
+
+
+def tiecount_role(name, rawtext, text, lineno, inliner, options=None, content=None):
+    what = text.strip()
+    if what not in COUNTS:
+        message = inliner.reporter.error(f"{{tiecount}} counts one of {', '.join(COUNTS)}; got {what!r}", line=lineno)
+        return [inliner.problematic(rawtext, rawtext, message)], [message]
+    env = inliner.document.settings.env
+    _counting_pages(env).add(env.docname)
+    return [tie_count(rawtext, "", what=what)], []
+
+
+def _counting_pages(env):
+    if not hasattr(env, "booktie_counting_pages"):
+        env.booktie_counting_pages = set()
+    return env.booktie_counting_pages
+
+
+def recount(app, env, added, changed, removed):
+    """The pages that print a count are written again whenever any page was read again."""
+    return sorted(_counting_pages(env)) if added | changed | removed else []
+
+
+def _counts(env):
+    if not hasattr(env, "booktie_counts"):
+        env.booktie_counts = {}
+    return env.booktie_counts
+
+
 def check_ties(app, doctree):
     notebook = executed_notebook(app, app.env.docname)
     if notebook is None:
@@ -55,17 +94,21 @@ def check_ties(app, doctree):
     records = defaultdict(list)
     for data in records_in(notebook):
         records[data["label"]].append(data)
+    counts = dict.fromkeys(COUNTS, 0)
     for node in doctree.findall(nodes.math_block):
         label, tex = node.get("label"), node.astext().strip()
         if not label:
             continue
+        counts["labelled"] += 1
         found = records.get(label)
         if not found:
             logger.warning(f"{label}: no check ties this display equation or declares it untied "
                            "(booktie.checks.tie, or untied='reason' in a check)", location=node, type="ties")
             continue
         if any(r["status"] == "untied" for r in found):
+            counts["untied"] += 1
             continue
+        counts["tied"] += 1
         for data in found:
             if _same(data.get("tex"), tex):
                 continue  # tied to exactly this TeX when the chapter ran
@@ -73,6 +116,26 @@ def check_ties(app, doctree):
                 from_record(data).check(tex)
             except TieError as exc:
                 logger.warning(str(exc), location=node, type="ties")
+
+
+    _counts(app.env)[app.env.docname] = counts
+
+
+def forget_counts(app, env, docname):
+    _counts(env).pop(docname, None)
+    _counting_pages(env).discard(docname)
+
+
+def merge_counts(app, env, docnames, other):
+    _counts(env).update({d: c for d, c in _counts(other).items() if d in docnames})
+    _counting_pages(env).update(d for d in _counting_pages(other) if d in docnames)
+
+
+def fill_counts(app, doctree, docname):
+    """Replace every {tiecount} by the book's count, summed over every page read."""
+    per_page = _counts(app.env).values()
+    for node in list(doctree.findall(tie_count)):
+        node.replace_self(nodes.Text(str(sum(c[node["what"]] for c in per_page))))
 
 
 def register_notation(app, config):
@@ -85,4 +148,10 @@ def setup(app):
     app.add_config_value("booktie_notation", None, "env")
     app.connect("config-inited", register_notation)
     app.connect("doctree-read", check_ties)
+    app.add_node(tie_count)
+    app.add_role("tiecount", tiecount_role)
+    app.connect("env-purge-doc", forget_counts)
+    app.connect("env-merge-info", merge_counts)
+    app.connect("env-get-outdated", recount)
+    app.connect("doctree-resolved", fill_counts)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -1,0 +1,103 @@
+"""booktie's tie on its own: a display held to what was derived, its record, the MyST scanner, the
+mutants, and the renderer that hides the records. No book's notation is used."""
+
+import json
+
+import nbformat
+import pytest
+import sympy as sp
+
+from booktie.checks import tie, untied
+from booktie.errors import TieError
+from booktie.mutate import mutants, rewrites
+from booktie.records import from_record, record, records_in
+from booktie.renderer import MIME, HideTieRecords
+from booktie.sources import display_equations, find_equation
+from booktie.tie import Tie
+
+x, t = sp.symbols("x t")
+
+MYST = r"""
+# A chapter
+
+$$
+x + x = 2x
+$$ (eq-double)
+
+```{math}
+:label: eq-square
+(x + 1)^2 = x^2 + 2x + 1
+```
+
+:::{prf:proposition}
+$$
+\sin^2 t + \cos^2 t = 1
+$$ (eq-pythagoras)
+:::
+
+```{code-cell} ipython3
+s = "$$ not an equation $$"
+```
+"""
+
+
+def test_the_scanner_finds_each_labelled_display_as_myst_reads_it():
+    found = {eq.label: eq.tex for eq in display_equations(MYST, "demo.md")}
+    assert found == {"eq-double": "x + x = 2x", "eq-square": "(x + 1)^2 = x^2 + 2x + 1",
+                     "eq-pythagoras": r"\sin^2 t + \cos^2 t = 1"}
+
+
+def test_find_equation_reads_the_book_folder(tmp_path):
+    (tmp_path / "_toc.yml").write_text("format: jb-book\nroot: intro\n")
+    (tmp_path / "chapters").mkdir()
+    (tmp_path / "chapters" / "01-demo.md").write_text(MYST)
+    assert find_equation("eq-square", tmp_path).tex == "(x + 1)^2 = x^2 + 2x + 1"
+    with pytest.raises(TieError, match="no display equation of the book carries this label"):
+        find_equation("eq-missing", tmp_path)
+
+
+def test_a_tie_holds_the_display_and_names_the_entry_that_differs(capsys):
+    tie("eq-square", (x + 1) ** 2, bind={"x": x}, tex="(x + 1)^2 = x^2 + 2x + 1")
+    assert "tied to its check (2 sides)" in capsys.readouterr().out
+    with pytest.raises(TieError, match=r"entry \(0, 0\) of displayed - derived is -2\*x"):
+        tie("eq-square", (x + 1) ** 2, bind={"x": x}, tex="(x + 1)^2 = x^2 + 1")
+    with pytest.raises(TieError, match="one-line reason"):
+        untied("eq-square", " ")
+
+
+def test_a_record_ties_the_same_display_again_and_rejects_a_typo():
+    the_tie = Tie("eq-pythagoras", [sp.Integer(1)], {"t": t}, trig=[t])
+    tex = r"\sin^2 t + \cos^2 t = 1"
+    data = json.loads(json.dumps(record(the_tie, tex)))  # as the notebook stores it
+    again = from_record(data)
+    again.check(tex)
+    with pytest.raises(TieError):
+        again.check(r"\sin^2 t - \cos^2 t = 1")
+
+
+def test_every_mutant_of_a_display_fails_its_tie_and_every_rewrite_passes():
+    tex = "(x + 1)^2 = x^2 + 2x + 1"
+    the_tie = Tie("eq-square", [(x + 1) ** 2], {"x": x})
+    edits = mutants(tex)
+    assert {e.kind for e in edits} >= {"sign", "coefficient"}
+    for edit in edits:
+        with pytest.raises(TieError):
+            the_tie.check(edit.tex)
+    for edit in rewrites(tex):
+        the_tie.check(edit.tex)
+
+
+def test_records_are_found_in_a_notebook_and_hidden_from_the_page():
+    data = record(Tie("eq-double", [2 * x], {"x": x}), "x + x = 2x")
+    cell = nbformat.v4.new_code_cell("tie(...)", outputs=[
+        nbformat.v4.new_output("display_data", data={"text/plain": "tied", MIME: data}),
+        nbformat.v4.new_output("stream", name="stdout", text="printed"),
+    ])
+    assert records_in(nbformat.v4.new_notebook(cells=[cell])) == [data]
+
+    class Output:
+        mime_type = MIME
+
+    assert HideTieRecords.handle_mime(None, Output(), False) == []
+    Output.mime_type = "text/plain"
+    assert HideTieRecords.handle_mime(None, Output(), False) is None
