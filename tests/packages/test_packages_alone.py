@@ -14,6 +14,7 @@ configured index (package installs are the one use of the network the tests allo
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from functools import cache
@@ -28,7 +29,7 @@ LIB = ROOT / "lib"
 #: the installers a fresh venv holds before anything is installed
 INSTALLERS = {"pip", "setuptools"}
 #: tests of rigidbody that need more than rigidbody[test]: the peer libraries, the book's tie machinery, the book's pages
-NOT_ALONE = {"test_rigidbody_peers.py", "test_rigidbody_symbolic.py", "test_rigidbody_docs.py"}
+NOT_ALONE = {"test_rigidbody_peers.py", "test_rigidbody_symbolic.py"}
 #: what a package installed alone must not bring: the book's own packages and its toolchain
 BOOK_TOOLING = {"booktie", "rotations-book", "rotations-grader", "sphinx", "jupyter-book", "myst-nb", "lark", "pyseccomp",
                 "nbclient", "jupyterlab"}
@@ -57,9 +58,17 @@ def run(python, *args, cwd=None, timeout=900, **extra_env):
     return done.stdout
 
 
+def source(tmp_path, package, extras=""):
+    """A copy of lib/<package> to install from: pip builds in the source folder, which must stay clean."""
+    copy = tmp_path / "src" / package
+    if not copy.exists():
+        shutil.copytree(LIB / package, copy, ignore=shutil.ignore_patterns("build", "*.egg-info", "__pycache__"))
+    return f"{copy}{extras}"
+
+
 def install(python, tmp_path, *requirements):
     run(python, "-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-c", str(pins_file(tmp_path)),
-        *requirements, cwd=ROOT)
+        *requirements, cwd=tmp_path)
 
 
 def distributions(python):
@@ -78,14 +87,14 @@ def run_tests(python, tmp_path, *targets):
 
 def test_rigidbody_installs_with_numpy_alone_and_passes_its_tests(tmp_path):
     python = fresh_venv(tmp_path)
-    install(python, tmp_path, str(LIB / "rigidbody"))
+    install(python, tmp_path, source(tmp_path, "rigidbody"))
     assert distributions(python) == {"rigidbody", "numpy"}
     run(python, "-c", "import importlib, pkgutil, sys, rigidbody\n"
                       "for m in pkgutil.iter_modules(rigidbody.__path__, 'rigidbody.'):\n"
                       "    if m.name not in ('rigidbody.sym', 'rigidbody.plot'):\n"
                       "        importlib.import_module(m.name)\n"
                       "assert not {'sympy', 'matplotlib'} & set(sys.modules), 'rigidbody imports an extra without asking'")
-    install(python, tmp_path, f"{LIB / 'rigidbody'}[test]")
+    install(python, tmp_path, source(tmp_path, "rigidbody", "[test]"))
     assert not BOOK_TOOLING & distributions(python)
     tests = sorted(str(p) for p in (ROOT / "tests" / "rigidbody").glob("test_*.py") if p.name not in NOT_ALONE)
     out = run_tests(python, tmp_path, *tests, "--doctest-modules", "--pyargs", "rigidbody")
@@ -94,18 +103,18 @@ def test_rigidbody_installs_with_numpy_alone_and_passes_its_tests(tmp_path):
 
 def test_booktie_installs_without_the_book_and_passes_its_tests(tmp_path):
     python = fresh_venv(tmp_path)
-    install(python, tmp_path, str(LIB / "booktie"))
+    install(python, tmp_path, source(tmp_path, "booktie"))
     installed = distributions(python)
     assert "booktie" in installed and not {"rigidbody", "rotations-book", "rotations-grader", "jupyter-book", "myst-nb"} & installed
     run(python, "-c", "import sys, booktie.renderer; assert not {'sympy', 'lark'} & set(sys.modules), 'the renderer imports SymPy or lark'")
-    install(python, tmp_path, f"{LIB / 'booktie'}[test,sphinx]")
+    install(python, tmp_path, source(tmp_path, "booktie", "[test,sphinx]"))
     out = run_tests(python, tmp_path, str(ROOT / "tests" / "booktie"), "--doctest-modules", "--pyargs", "booktie")
     assert " passed" in out and "failed" not in out, out[-2000:]
 
 
 def test_the_grader_installs_with_its_runtime_alone(tmp_path):
     python = fresh_venv(tmp_path)
-    install(python, tmp_path, str(LIB / "rigidbody"), str(LIB / "grading"))
+    install(python, tmp_path, source(tmp_path, "rigidbody"), source(tmp_path, "grading"))
     installed = distributions(python)
     assert {"rotations-grader", "rigidbody", "numpy", "sympy", "nbformat", "pyseccomp"} <= installed
     assert not (BOOK_TOOLING - {"rotations-grader", "pyseccomp"}) & installed, sorted(installed)

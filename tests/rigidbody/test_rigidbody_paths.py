@@ -287,12 +287,13 @@ def test_both_paths_raise_the_same_error(call, good, bad, message, name):
     assert str(batch.value).startswith(message.format(name=f"{name}[1]"))
 
 
-# --- the common call written out, against the general one-item path --------------------------
-# A C-contiguous float64 item is read straight from its buffer and, where the function's common
-# call is written out in one pass (skew, vee, the angular velocities, the Euler angles, the steps),
-# computed there; a view that is not C-contiguous takes the general one-item path through
-# ``formulas``. The two compute the same Python float operations in the same process: they agree bit
-# for bit, on every machine.
+# --- the common call, against the general one-item path ---------------------------------------
+# A C-contiguous float64 item is read straight from its buffer by the public function the
+# dispatcher made (skew, the steps) or, where the common call is written out in one frame
+# (``_dispatch.written_out``: vee, the angular velocities, euler_zyx_from_rotation), computed there
+# with its fused copy of the formulas; a view that is not C-contiguous takes the general one-item
+# path through ``formulas``. The two compute the same Python float operations in the same process:
+# they agree bit for bit, on every machine.
 
 
 def strided(a):

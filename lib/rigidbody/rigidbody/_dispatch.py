@@ -9,10 +9,17 @@ range, a nonzero vector), runs the body on ``formulas`` when every item is one i
 ``_batch`` otherwise, and packs a one-item result into a numpy array. Both paths raise the same
 errors, built in ``_validate.py``.
 
-One item is read straight from its buffer when it is a C-contiguous float64 array, and its result
-written straight into a new array (``struct``): the common call from a chapter costs little more
-than its formula. The batch path runs with numpy's overflow warnings off, as the one-item path
-(Python floats) never warns; a result past float64's range is the body's to refuse.
+The common call from a chapter, every item a C-contiguous float64 array, is read by the public
+function itself, made for its items (one array, two, an array and a number): one unpack per
+item straight from its buffer (``struct``), one finiteness test, the kind's requirement, the
+body, and its result written straight into a new array; no ``*args`` slicing, no binding by name.
+Every other call (items passed by name, lists, strided views, batches) takes the general path.
+The batch path runs with numpy's overflow warnings off, as the one-item path (Python floats)
+never warns; a result past float64's range is the body's to refuse.
+
+Where even that costs more than the fastest peer library (bench/bench_rigidbody.py), the public
+function writes its common call out in one frame (:func:`written_out`) and hands every other call
+to the dispatched one: vee, the angular velocities and euler_zyx_from_rotation.
 """
 
 import functools
@@ -38,57 +45,55 @@ from ._validate import (
 ROTATION_TOLERANCE = 1e-6
 
 _NDARRAY, _FLOAT64, _empty, _isfinite = np.ndarray, np.dtype(np.float64), np.empty, math.isfinite
+#: what ``struct.unpack`` raises on an array it cannot read as one buffer (a strided view): the general path reads it
+_STRIDED = (ValueError, struct.error)
+#: the default of an item not passed by position (the public functions take their items positional-only, for speed)
+_MISSING = object()
 
 
 class Kind:
     """One item of an argument: a float array of ``shape`` (a vector, a quaternion, a matrix), and
     what else it must be (``require(path, item, name)`` raises unless it is).
 
-    ``read`` and ``pack`` are closures over the struct of the shape: a one-item call this short
-    spends much of its time on look-ups, and a closure's are the cheapest.
+    ``unpack`` reads the entries of a C-contiguous float64 item of this shape straight from its
+    buffer; ``read`` reads any one item (or says that ``x`` is a batch); ``pack`` makes a one-item
+    result an array. The public functions call ``unpack`` and ``require`` themselves on the
+    common call (:func:`one_or_batch`).
     """
 
     def __init__(self, shape, require=None):
         self.shape, self.ndim, self.length = shape, len(shape), shape[0]
         self.require = require
         entries = struct.Struct(f"{math.prod(shape)}d")
-        unpack, pack_into, ndim, length, as_array = entries.unpack, entries.pack_into, self.ndim, self.length, self.as_array
-
-        def read(x, name):
-            """The entries of ``x``, row by row, as finite Python floats if ``x`` is one item; None if it is a batch."""
-            values = None
-            if x.__class__ is _NDARRAY and x.dtype is _FLOAT64 and x.ndim == ndim and len(x) == length:
-                try:
-                    values = unpack(x)  # one C-contiguous item, straight from its buffer
-                except (ValueError, struct.error):  # a strided view, or another trailing shape: read below
-                    pass
-            if values is None:
-                arr = as_array(x, name)
-                if arr.ndim > ndim:
-                    return None
-                values = tuple(arr.ravel().tolist())
-            if not _isfinite(sum(values)) and not all(map(_isfinite, values)):  # a sum is finite if every term is
-                raise not_finite(name)
-            if require is not None:
-                require(formulas, values, name)
-            return values
+        self.unpack, self.pack_into = entries.unpack, entries.pack_into
+        pack_into = entries.pack_into
 
         def pack(values):
-            """A one-item result: a new float array of ``shape`` holding ``values``."""
+            """A one-item result: a new float array of ``shape`` holding ``values`` (the cheapest way
+            to a new array: np.array of the tuple takes a third longer)."""
             out = _empty(shape)
             pack_into(out, 0, *values)
             return out
+        self.pack = pack
 
-        def fast_read(x):
-            """The entries of a float64 ``x`` of this shape, C-contiguous; None for anything else."""
-            if x.shape == shape:
-                try:
-                    return unpack(x)
-                except (ValueError, struct.error):
-                    return None
-            return None
-
-        self.read, self.pack, self.fast_read = read, pack, fast_read
+    def read(self, x, name):
+        """The entries of ``x``, row by row, as finite Python floats if ``x`` is one item; None if it is a batch."""
+        values = None
+        if x.__class__ is _NDARRAY and x.dtype is _FLOAT64 and x.shape == self.shape:
+            try:
+                values = self.unpack(x)
+            except _STRIDED:
+                pass
+        if values is None:
+            arr = self.as_array(x, name)
+            if arr.ndim > self.ndim:
+                return None
+            values = tuple(arr.ravel().tolist())
+        if not _isfinite(sum(values)) and not all(map(_isfinite, values)):  # a sum is finite if every term is
+            raise not_finite(name)
+        if self.require is not None:
+            self.require(formulas, values, name)
+        return values
 
     def as_array(self, x, name):
         """``x`` as a float array of shape (..., *shape), or the ValueError of ``_validate``."""
@@ -169,68 +174,151 @@ def one_or_batch(returns=None, **kinds):
     or (Kind, the name its errors use)); ``returns`` is the Kind of a one-item result (None: as is;
     a tuple: one per part). Its docstring is filled from ``_docs.FRAGMENTS``.
 
+    The public function takes its items by position or by name and its options as ``body`` does.
+    Its common call, every item a C-contiguous float64 array of its kind's shape, is read at once
+    by the function made for its number of items (:func:`_one_array`, :func:`_two_arrays`); any other
+    call takes the general path (:func:`_general`), which reads any array_like and picks the path.
+
     >>> @one_or_batch(MATRIX, w=VECTOR)
     ... def cross_matrix(path, w):
     ...     return path.skew(w)
-    >>> cross_matrix([1, 2, 3])[0], cross_matrix([[1, 2, 3]]).shape
-    (array([ 0., -3.,  2.]), (1, 3, 3))
+    >>> cross_matrix([1, 2, 3])[0], cross_matrix([[1, 2, 3]]).shape, cross_matrix(w=np.ones(3)).shape
+    (array([ 0., -3.,  2.]), (1, 3, 3), (3, 3))
     """
     labels = tuple(kind[1] if isinstance(kind, tuple) else name for name, kind in kinds.items())
     specs = tuple(kind[0] if isinstance(kind, tuple) else kind for kind in kinds.values())
-    names, n_items = tuple(kinds), len(kinds)
     pack = (returns.pack if isinstance(returns, Kind)
             else (lambda parts: tuple(p if k is None else k.pack(p) for k, p in zip(returns, parts, strict=True)))
-            if returns else None)
+            if returns else (lambda result: result))
 
     def decorate(body):
         signature = inspect.signature(body)
         signature = signature.replace(parameters=list(signature.parameters.values())[1:])
-
-        def on_batch(args, options):
-            with np.errstate(over="ignore", invalid="ignore"):
-                arrays = [kind.batch(x, label) for x, kind, label in zip(args, specs, labels, strict=False)]
-                shape = _batch_shape(arrays, specs, labels)
-                arrays = [a if a.shape[: a.ndim - kind.ndim] == shape else np.broadcast_to(a, (*shape, *kind.shape))
-                          for a, kind in zip(arrays, specs, strict=True)]
-                return body(_batch, *arrays, *args[n_items:], **options)
-
-        if n_items == 1:
-            (kind,), (label,) = specs, labels
-            read, fast = kind.read, kind.fast_read
-
+        general = _general(body, signature, tuple(kinds), specs, labels, pack)
+        common_call = _COMMON_CALLS.get(tuple(kind.__class__ for kind in specs))
+        if common_call is not None:
+            public = common_call(body, specs, labels, pack, general)
+        else:  # slerp (two rotations and a number) and rk4_step (four items): the general path is fast enough
             def public(*args, **options):
-                if not args:
-                    args, options = _bound(signature, names, args, options)
-                x = args[0]
-                # the common call, a C-contiguous float64 item with finite entries, read here at once
-                item = fast(x) if x.__class__ is _NDARRAY and x.dtype is _FLOAT64 else None
-                if item is None or not _isfinite(sum(item)) or kind.require is not None:
-                    item = read(x, label)
-                    if item is None:
-                        return on_batch(args, options)
-                if pack is None:
-                    return body(formulas, item, *args[1:], **options)
-                return pack(body(formulas, item, *args[1:], **options))
-        else:
-            readers = tuple(kind.read for kind in specs)
-
-            def public(*args, **options):
-                if len(args) < n_items:
-                    args, options = _bound(signature, names, args, options)
-                items = []
-                for x, read, label in zip(args, readers, labels, strict=False):  # args may go on with options
-                    item = read(x, label)
-                    if item is None:
-                        return on_batch(args, options)
-                    items.append(item)
-                if pack is None:
-                    return body(formulas, *items, *args[n_items:], **options)
-                return pack(body(formulas, *items, *args[n_items:], **options))
-
+                return general(args, options)
         functools.update_wrapper(public, body)
         public.__signature__ = signature
         public.__doc__ = body.__doc__ and _docs.fill(body.__doc__, body.__name__)
         return public
+    return decorate
+
+
+def _one_array(body, specs, labels, pack, general):
+    """The public function of one array item: the common call read here, in one frame, and ``body`` run on it.
+
+    Every name it uses is a local or a closure variable (the cheapest look-ups); its options
+    (``vee``'s tol, ``log3``'s check) pass through as given.
+    """
+    ((kind,), (label,)) = specs, labels
+    shape, unpack, require = kind.shape, kind.unpack, kind.require
+
+    def public(x=_MISSING, /, *options, **keywords):
+        if x.__class__ is _NDARRAY and x.dtype is _FLOAT64 and x.shape == shape:
+            try:
+                item = unpack(x)  # straight from its buffer
+            except _STRIDED:
+                item = None
+            if item is not None and _isfinite(sum(item)):  # a sum is finite only if every term is
+                if require is not None:
+                    require(formulas, item, label)
+                return pack(body(formulas, item, *options, **keywords) if options or keywords else body(formulas, item))
+        return general((x, *options) if x is not _MISSING else (), keywords)
+    return public
+
+
+def _two_arrays(body, specs, labels, pack, general):
+    """The public function of two array items (R and Ṙ, R and ω, two quaternions): as :func:`_one_array`."""
+    (kind_x, kind_y), (label_x, label_y) = specs, labels
+    shape_x, unpack_x, require_x = kind_x.shape, kind_x.unpack, kind_x.require
+    shape_y, unpack_y, require_y = kind_y.shape, kind_y.unpack, kind_y.require
+
+    def public(x=_MISSING, y=_MISSING, /, *options, **keywords):
+        if (x.__class__ is _NDARRAY and y.__class__ is _NDARRAY and x.dtype is _FLOAT64 and y.dtype is _FLOAT64
+                and x.shape == shape_x and y.shape == shape_y):
+            try:
+                a, b = unpack_x(x), unpack_y(y)
+            except _STRIDED:
+                a = None
+            if a is not None and _isfinite(sum(a) + sum(b)):
+                if require_x is not None:
+                    require_x(formulas, a, label_x)
+                if require_y is not None:
+                    require_y(formulas, b, label_y)
+                return pack(body(formulas, a, b, *options, **keywords) if options or keywords else body(formulas, a, b))
+        return general(tuple(arg for arg in (x, y) if arg is not _MISSING) + options, keywords)
+    return public
+
+
+def _array_and_number(body, specs, labels, pack, general):
+    """The public function of an array item and a number (rot's axis and angle): as :func:`_one_array`,
+    the number a Python float."""
+    (kind, _), (label, _) = specs, labels
+    shape, unpack, require = kind.shape, kind.unpack, kind.require
+
+    def public(x=_MISSING, t=_MISSING, /, *options, **keywords):
+        if x.__class__ is _NDARRAY and x.dtype is _FLOAT64 and x.shape == shape and t.__class__ is float:
+            try:
+                item = unpack(x)
+            except _STRIDED:
+                item = None
+            if item is not None and _isfinite(sum(item) + t):
+                if require is not None:
+                    require(formulas, item, label)
+                return pack(body(formulas, item, t, *options, **keywords) if options or keywords else body(formulas, item, t))
+        return general(tuple(arg for arg in (x, t) if arg is not _MISSING) + options, keywords)
+    return public
+
+
+#: the public function made for each sequence of item kinds
+_COMMON_CALLS = {(Kind,): _one_array, (Kind, Kind): _two_arrays, (Kind, Scalar): _array_and_number}
+
+
+def _general(body, signature, names, specs, labels, pack):
+    """The general path of the public function: items of any array_like, by position or by name.
+
+    Each item is read by its kind (shape, real, finite, and what it requires); the body runs on
+    ``formulas`` when every item is one item and on ``_batch`` otherwise (the items broadcast to
+    one batch shape, numpy's overflow warnings off: the one-item path never warns).
+    """
+    n_items = len(specs)
+
+    def general(args, options):
+        if len(args) < n_items:
+            args, options = _bound(signature, names, args, options)
+        items = []
+        for x, kind, label in zip(args, specs, labels, strict=False):  # args may go on with options
+            item = kind.read(x, label)
+            if item is None:
+                break
+            items.append(item)
+        else:
+            return pack(body(formulas, *items, *args[n_items:], **options))
+        with np.errstate(over="ignore", invalid="ignore"):
+            arrays = [kind.batch(x, label) for x, kind, label in zip(args, specs, labels, strict=False)]
+            shape = _batch_shape(arrays, specs, labels)
+            arrays = [a if a.shape[: a.ndim - kind.ndim] == shape else np.broadcast_to(a, (*shape, *kind.shape))
+                      for a, kind in zip(arrays, specs, strict=True)]
+            return body(_batch, *arrays, *args[n_items:], **options)
+    return general
+
+
+def written_out(dispatched):
+    """Make the decorated function the public one, named, documented and signed as ``dispatched``:
+    it computes the common call (C-contiguous float64 items) itself, in one frame, and hands every
+    other call to ``dispatched``.
+
+    Only for a function whose common call the dispatcher cannot bring under the fastest peer
+    library in bench/bench_rigidbody.py (the dispatcher's frames and the body's cost more than
+    the formula itself): each such copy names the formulas it fuses and what it buys, and
+    tests/rigidbody/test_rigidbody_paths.py holds it to the dispatched function bit for bit.
+    """
+    def decorate(fast):
+        return functools.update_wrapper(fast, dispatched)
     return decorate
 
 

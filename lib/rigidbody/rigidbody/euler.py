@@ -7,7 +7,11 @@ eq-euler-rates-b (ω_s = E_s (α̇, β̇, γ̇), ω_b = E_b (α̇, β̇, γ̇)),
 lock at β = ±π/2). ``formulas`` writes each formula for one item; ``_batch`` computes the same over a batch.
 """
 
-from ._dispatch import MATRIX, ROTATION, VECTOR, one_or_batch
+from . import formulas
+from ._dispatch import _FLOAT64, _NDARRAY, _STRIDED, MATRIX, ROTATION, ROTATION_TOLERANCE, VECTOR, _empty, one_or_batch, written_out
+
+_nine_floats, _pack_vector_into = MATRIX.unpack, VECTOR.pack_into
+_rotation_quick, _angles_of = formulas.is_rotation_quick, formulas.euler_zyx_from_rotation
 
 
 @one_or_batch(MATRIX, angles=VECTOR)
@@ -87,6 +91,28 @@ def euler_zyx_from_rotation(path, R):
     array([ 0.        ,  1.57079633, -0.5       ])
     """
     return path.euler_zyx_from_rotation(R)
+
+
+_dispatched_euler_zyx_from_rotation = euler_zyx_from_rotation
+
+
+@written_out(_dispatched_euler_zyx_from_rotation)
+def euler_zyx_from_rotation(R):
+    # The common call in one frame: formulas.is_rotation_quick, then formulas.euler_zyx_from_rotation
+    # (called, not copied). Dispatched (three more frames: the rotation test's two and the body's),
+    # it takes about 1.1x the time of the fastest peer (transforms3d's mat2euler, which tests
+    # nothing); in one frame, about 0.9x (bench/bench_rigidbody.py). Any other call, and an R that
+    # fails the quick test (NaN and inf fail it), goes to the dispatched function, which decides.
+    if R.__class__ is _NDARRAY and R.dtype is _FLOAT64 and R.shape == (3, 3):
+        try:
+            r = _nine_floats(R)
+        except _STRIDED:
+            r = None
+        if r is not None and _rotation_quick(r, ROTATION_TOLERANCE):
+            angles = _empty(3)
+            _pack_vector_into(angles, 0, *_angles_of(r))
+            return angles
+    return _dispatched_euler_zyx_from_rotation(R)
 
 
 @one_or_batch(MATRIX, angles=VECTOR)

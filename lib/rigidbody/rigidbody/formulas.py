@@ -157,13 +157,19 @@ def norm(v):
 
 
 def unit(v):
-    """v/|v| for a nonzero vector v.
+    """v/|v| for a nonzero vector v = (x, y, z) or quaternion (q0, q1, q2, q3).
 
-    >>> unit((0.0, 0.0, 2.0))
-    (0.0, 0.0, 1.0)
+    Written out for each length: a generator over the components takes five times as long.
+
+    >>> unit((0.0, 0.0, 2.0)), unit((0.0, 0.0, 0.0, -3.0))
+    ((0.0, 0.0, 1.0), (0.0, 0.0, 0.0, -1.0))
     """
     length = math.hypot(*v)
-    return tuple(c / length for c in v)
+    if len(v) == 3:
+        x, y, z = v
+        return x / length, y / length, z / length
+    q0, q1, q2, q3 = v
+    return q0 / length, q1 / length, q2 / length, q3 / length
 
 
 def largest_magnitude(A):

@@ -9,18 +9,14 @@ from pathlib import Path
 import pytest
 
 import rigidbody as rb
+from booktie.sources import chapter_equations
 from rigidbody import plot
 
 ROOT = Path(__file__).resolve().parents[2]
 PAGE = ROOT / "library.md"
 BUILT_PAGE = ROOT / "_build" / "html" / "library.html"
-LABELS = {
-    label
-    for chapter in (ROOT / "chapters").glob("*.md")
-    for label in re.findall(r"^\$\$ \((eq-[\w-]+)\)$|:label: (eq-[\w-]+)", chapter.read_text(encoding="utf-8"), re.M)
-    for label in label
-    if label
-}
+#: the labels of the book's display equations, read as the book reads them (booktie.sources)
+LABELS = {eq.label for chapter in (ROOT / "chapters").glob("*.md") for eq in chapter_equations(chapter) if eq.label}
 SECTIONS = ("Parameters", "Returns", "Raises", "Examples")
 
 
