@@ -128,7 +128,7 @@ test-fp: setup
 test-pythons: setup
 	$(BIN)/python -m tests.python_versions $(PYTHONS)
 
-bench: setup mathjax latex sandbox
+bench: setup mathjax latex poppler sandbox
 	$(BIN)/python -m bench
 
 exercises: setup

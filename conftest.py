@@ -34,7 +34,8 @@ TIERS = {
     "sandbox": ("the grader's sandbox: bubblewrap, libseccomp (make sandbox)",
                 ["tests/grading/test_grading.py", "tests/grading/test_grading_corpus.py", "tests/grading/test_grading_exercises.py",
                  "tests/grading/test_grading_naive.py", "tests/grading/test_grading_gradescope.py"]),
-    "install": ("fresh virtualenvs (make lab-setup, pip)", ["tests/book/test_student_install.py", "tests/grading/test_grading_package.py"]),
+    "install": ("fresh virtualenvs (make lab-setup, pip)", ["tests/book/test_student_install.py", "tests/grading/test_grading_package.py",
+                                                         "tests/packages/"]),
     "unit": ("nothing but .venv: the library, the notation, the doctests", []),
 }
 
@@ -91,3 +92,37 @@ def pytest_collect_file(file_path, parent):
     if folder == ROOT / "exercises" and file_path.suffix == ".ipynb":
         return Notebook.from_parent(parent, path=file_path)
     return None
+
+
+#: where a run with --durations (``make test``) writes its ten slowest tests, for ``make bench`` (bench/__main__.py)
+DURATIONS_RECORD = ROOT / "_build" / "test-durations.md"
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    """After a run given --durations (``make test``): its ten slowest tests, setup, call and teardown
+    added up, as a markdown table in :data:`DURATIONS_RECORD`, headed by when the run ended and what it ran."""
+    if not config.getoption("durations", None):
+        return
+    import datetime
+    import subprocess
+
+    phases = {}
+    for reports in terminalreporter.stats.values():
+        for report in reports:
+            if getattr(report, "when", None) in ("setup", "call", "teardown") and hasattr(report, "duration"):
+                phases.setdefault(report.nodeid, {})[report.when] = report.duration
+    slowest = sorted(phases.items(), key=lambda item: sum(item[1].values()), reverse=True)[:10]
+    counts = ", ".join(f"{len(terminalreporter.stats[key])} {key}" for key in ("passed", "failed", "error", "skipped")
+                       if terminalreporter.stats.get(key))
+    start = getattr(terminalreporter, "_session_start", None)  # pytest's own clock (a private attribute)
+    took = f" in {start.elapsed().seconds:.0f} s" if hasattr(start, "elapsed") else ""
+    commit = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    lines = [f"Test run of {datetime.datetime.now(datetime.UTC):%Y-%m-%d %H:%M} UTC (its end), commit {commit or 'unknown'}:"
+             f" `pytest {' '.join(config.invocation_params.args)}`, {counts or 'no test'}{took}"
+             f" (exit status {int(exitstatus)}).", "",
+             "| test | total (s) | setup (s) | call (s) | teardown (s) |", "| --- | --- | --- | --- | --- |"]
+    lines += [f"| `{nodeid}` | {sum(times.values()):.2f} | " + " | ".join(f"{times[when]:.2f}" if when in times else "-"
+                                                                   for when in ("setup", "call", "teardown")) + " |"
+              for nodeid, times in slowest]
+    DURATIONS_RECORD.parent.mkdir(exist_ok=True)
+    DURATIONS_RECORD.write_text("\n".join(lines) + "\n", encoding="utf-8")

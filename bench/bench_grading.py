@@ -18,12 +18,14 @@ import time
 from pathlib import Path
 
 from grading.batch import grade_folder
-from grading.paths import exercises_dir, master_path
+from grading.paths import master_path
 
 EXERCISE = "ex02-angular-velocity"
 BATCH = 1000
-CORPUS = Path(__file__).resolve().parents[1] / "tests" / "grading" / "corpus"
-WRONG = [exercises_dir() / f"{EXERCISE}.ipynb", CORPUS / "renamed.ipynb", CORPUS / "other_exercise_correct.ipynb"]
+TITLE = f"Grading: one submission, {BATCH:,} in one batch, the grader's memory"
+ROOT = Path(__file__).resolve().parents[1]
+CORPUS = ROOT / "tests" / "grading" / "corpus"
+WRONG = [ROOT / "exercises" / f"{EXERCISE}.ipynb", CORPUS / "renamed.ipynb", CORPUS / "other_exercise_correct.ipynb"]
 HOSTILE = ["complex_answers", "hidden_inputs_in_visible", "network_helper", "sysv_ipc_leftover", "import_test_modules",
            "patch_grader", "forge_reply", "lying_values", "deep_json", "invalid_json", "stolen_code_from_memory",
            "symlink_to_master", "exit_calls", "nan_inf_and_broadcasting"]
@@ -37,7 +39,7 @@ def timed(command):
 
 def write_batch(folder):
     """BATCH submissions: every 10th hostile (cycling through HOSTILE and two large ones), 2 in 10 wrong, the rest correct."""
-    from tests.grading.test_grading_corpus import GENERATED
+    from tests.support.hostile_notebooks import GENERATED
 
     large = {name: GENERATED[name]() for name in ("memory_bomb_cell.ipynb", "huge_names.ipynb")}
     kinds = {"correct": 0, "wrong": 0, "hostile": 0}
@@ -59,12 +61,12 @@ def write_batch(folder):
     return kinds
 
 
-def main():
+def section():
+    """Grade one submission, then the batch, and return the results as markdown."""
     master = master_path(EXERCISE)
     with tempfile.TemporaryDirectory(prefix="bench-grading-") as tmp:
         tmp = Path(tmp)
         one = timed([sys.executable, "-m", "grading", "grade", str(master), "--out", str(tmp / "results.json")])
-        print(f"one submission ({EXERCISE}, 5 questions, 35 cases), `python -m grading grade` wall: {one:.2f} s (target < 2 s)")
         folder = tmp / "submissions"
         folder.mkdir()
         kinds = write_batch(folder)
@@ -75,9 +77,19 @@ def main():
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
         with open(tmp / "grades.csv", newline="") as f:
             assert len(list(csv.DictReader(f))) == len(rows) == BATCH
-        mix = ", ".join(f"{n} {kind}" for kind, n in kinds.items())
-        print(f"{BATCH} submissions ({mix}) in one batch --jobs 2: {wall:.1f} s wall, {BATCH / wall:.1f} submissions/s")
-        print(f"the grader's peak memory: {peak / 1024:.0f} MiB (before the batch: {before / 1024:.0f} MiB)")
+    mix = ", ".join(f"{n} {kind}" for kind, n in kinds.items())
+    return "\n".join([
+        "| what | measured | target |", "| --- | --- | --- |",
+        f"| one submission ({EXERCISE}), `python -m grading grade`, wall | {one:.2f} s | < 2 s |",
+        f"| {BATCH} submissions ({mix}) in one `batch --jobs 2`, wall | {wall:.1f} s | well under 30 min |",
+        f"| throughput of that batch | {BATCH / wall:.1f} submissions/s | |",
+        f"| the grader's peak memory (maximum resident set of this process) | {peak / 1024:.0f} MiB"
+        f" (before the batch: {before / 1024:.0f} MiB) | independent of what the submissions hold |",
+    ])
+
+
+def main():
+    print(section())
 
 
 if __name__ == "__main__":

@@ -10,7 +10,6 @@ Accuracy is the max error against the 50-digit mpmath reference of tests/support
 
 import gc
 import math
-import os
 import platform
 import time
 import warnings
@@ -32,6 +31,7 @@ from tests.support.rigidbody_reference import exp_errors, hard_rotation_vectors,
 PEERS = ("scipy", "modern_robotics", "pytransform3d", "transforms3d", "spatialmath")
 DISTRIBUTIONS = {"scipy": "scipy", "modern_robotics": "modern_robotics", "pytransform3d": "pytransform3d",
                  "transforms3d": "transforms3d", "spatialmath": "spatialmath-python"}
+TITLE = "rigidbody against " + ", ".join(PEERS[:-1]) + " and " + PEERS[-1] + ": one item, batches, accuracy"
 TARGET, GOAL = 1.0, 0.5  # ours/fastest peer on one item (issue 13)
 CALLS, ROUNDS = 2000, 25
 N_BATCH, BATCH_ROUNDS = 10**6, 15
@@ -182,12 +182,13 @@ def _times(axis, angle):
     return axis * angle
 
 
-def print_table(title, rows, unit, scale, versus_scipy=False):
-    """rows: (our call, our time, {peer: time}); prints times in ``unit`` and ours/fastest peer (and ours/scipy)."""
-    print(f"\n{title}\n")
+def table(title, rows, unit, scale, versus_scipy=False):
+    """rows: (our call, our time, {peer: time}); (markdown lines: times in ``unit``, ours/fastest peer
+    (and ours/scipy); [(our call, ours/fastest peer)])."""
     extra = (" ours/scipy |", " --- |") if versus_scipy else ("", "")
-    print(f"| call | rigidbody | {' | '.join(PEERS)} | fastest peer | ours/fastest |{extra[0]}")
-    print(f"| --- | --- | {' | '.join('---' for _ in PEERS)} | --- | --- |{extra[1]}")
+    out = [f"{title}, {unit} per call:", "",
+           f"| call | rigidbody | {' | '.join(PEERS)} | fastest peer | ours/fastest |{extra[0]}",
+           f"| --- | --- | {' | '.join('---' for _ in PEERS)} | --- | --- |{extra[1]}"]
     ratios = []
     for name, ours, theirs in rows:
         fastest = min(theirs, key=theirs.get)
@@ -195,9 +196,8 @@ def print_table(title, rows, unit, scale, versus_scipy=False):
         ratios.append((name, ratio))
         cells = " | ".join(f"{theirs[p] * scale:.3g}" if p in theirs else "-" for p in PEERS)
         scipy_cell = f" {ours / theirs['scipy']:.2f} |" if versus_scipy else ""
-        print(f"| `{name}` | {ours * scale:.3g} | {cells} | {fastest} | {ratio:.2f} |{scipy_cell}")
-    print(f"({unit} per call, best of the rounds)")
-    return ratios
+        out.append(f"| `{name}` | {ours * scale:.3g} | {cells} | {fastest} | {ratio:.2f} |{scipy_cell}")
+    return out, ratios
 
 
 def one_item(title="One item (a 3-vector or a 3x3 matrix", make_rows=one_item_rows):
@@ -205,7 +205,7 @@ def one_item(title="One item (a 3-vector or a 3x3 matrix", make_rows=one_item_ro
     for name, ours, theirs in make_rows():
         best = interleaved_best({"ours": ours, **theirs})
         rows.append((name, best.pop("ours"), best))
-    return print_table(
+    return table(
         f"{title}; best of {ROUNDS} rounds of {CALLS} calls, the calls of a row taking turns)",
         rows, "microseconds", 1e6,
     )
@@ -232,7 +232,7 @@ def batch():
     for name, ours, theirs in rows:
         best = interleaved_best({"ours": ours, **theirs}, n_calls=1, rounds=BATCH_ROUNDS)
         measured.append((name, best.pop("ours"), best))
-    ratios = print_table(
+    out, ratios = table(
         f"Batch of {N_BATCH:,} (rotations uniform on SO(3), seed 0; best of {BATCH_ROUNDS} rounds, the calls taking turns;"
         " modern_robotics, transforms3d and spatialmath take one item per call)",
         measured, "milliseconds", 1e3, versus_scipy=True,
@@ -244,9 +244,9 @@ def batch():
         "log3": lambda: rb.log3(R[:loop_n]),
         "modern_robotics log": lambda: [mr.MatrixLog3(r) for r in R[:loop_n]],
     }, n_calls=1, rounds=3)
-    print(f"\nAgainst a Python loop of modern_robotics over {loop_n:,} items: exp3 is"
-          f" {loops['modern_robotics exp'] / loops['exp3']:.0f}x and log3 {loops['modern_robotics log'] / loops['log3']:.0f}x faster")
-    return ratios
+    out += ["", f"Against a Python loop of modern_robotics over {loop_n:,} items (best of 3): exp3 is"
+            f" {loops['modern_robotics exp'] / loops['exp3']:.0f}x and log3 {loops['modern_robotics log'] / loops['log3']:.0f}x faster."]
+    return out, ratios
 
 
 def _compact(axis_angles):
@@ -294,17 +294,18 @@ def accuracy():
     hard = hard_rotation_vectors()
     sample = np.concatenate([hard, random_rotation_vectors(N_ACCURACY, seed=1)])
     theta = np.linalg.norm(hard, axis=1)
-    print(f"\nMax abs error against 50-digit mpmath on exactly rounded rotations ({len(hard)} hard cases:"
-          f" θ from 1e-300 to π, coordinate and near-coordinate axes; and {N_ACCURACY} random); inf = NaN or an exception\n")
-    print("| library | exp: hard cases | exp: random | log: hard cases | log: random | worst hard case (θ) |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    out = [f"Max abs error against 50-digit mpmath on exactly rounded rotations ({len(hard)} hard cases:"
+           f" θ from 1e-300 to π, coordinate and near-coordinate axes; and {N_ACCURACY} random); inf = NaN or an exception:", "",
+           "| library | exp: hard cases | exp: random | log: hard cases | log: random | worst hard case (θ) |",
+           "| --- | --- | --- | --- | --- | --- |"]
     for name in EXP_CALLS:
         e = exp_errors(EXP_CALLS[name], sample)
         g = log_errors(LOG_CALLS[name], sample)
         worst = [f"{what} at θ = {_angle(theta[np.argmax(errors[: len(hard)])])}"
                  for what, errors in (("exp", e), ("log", g)) if errors[: len(hard)].max() > 1e-14]
-        print(f"| {name} | {e[: len(hard)].max():.1e} | {e[len(hard):].max():.1e} | {g[: len(hard)].max():.1e}"
-              f" | {g[len(hard):].max():.1e} | {', '.join(worst) or 'none: within rounding'} |")
+        out.append(f"| {name} | {e[: len(hard)].max():.1e} | {e[len(hard):].max():.1e} | {g[: len(hard)].max():.1e}"
+                   f" | {g[len(hard):].max():.1e} | {', '.join(worst) or 'none: within rounding'} |")
+    return out
 
 
 def _angle(theta):
@@ -316,19 +317,26 @@ def _angle(theta):
     return f"π - {np.pi - theta:.0e}" if theta > 3 else f"{theta:.0e}"
 
 
-def main():
+def section():
+    """Every table of this module, measured now, as markdown."""
     versions = ", ".join(f"{p} {version(DISTRIBUTIONS[p])}" for p in PEERS)
-    print(f"numpy {np.__version__}, {versions}; Python {platform.python_version()}, {os.cpu_count()} CPUs,"
-          f" load average {os.getloadavg()[0]:.2f} at the start")
-    ratios = one_item() + one_item("One item, the functions of chapters 5 and 6", new_chapter_rows)
-    batch_ratios = batch()
-    accuracy()
-    print(f"\nload average {os.getloadavg()[0]:.2f} at the end")
-    print(f"\nOne item, target ours/fastest peer <= {TARGET} (goal {GOAL}):")
-    for name, ratio in ratios:
-        verdict = "goal met" if ratio <= GOAL else "met" if ratio <= TARGET else "NOT met"
-        print(f"  {name:36s} {ratio:5.2f}  {verdict}")
-    print("Batch, ours/fastest peer: " + ", ".join(f"{name} {ratio:.2f}" for name, ratio in batch_ratios))
+    out = [f"numpy {np.__version__}, {versions}; Python {platform.python_version()}.", ""]
+    ratios = []
+    for lines, row_ratios in (one_item(), one_item("One item, the functions of chapters 5 and 6", new_chapter_rows)):
+        out += [*lines, ""]
+        ratios += row_ratios
+    lines, batch_ratios = batch()
+    out += [*lines, "", *accuracy(), ""]
+    out += [f"One item, target ours/fastest peer ≤ {TARGET} (goal {GOAL}, issue 13):", "",
+            "| call | ours/fastest | |", "| --- | --- | --- |"]
+    out += [f"| `{name}` | {ratio:.2f} | {'goal met' if ratio <= GOAL else 'met' if ratio <= TARGET else '**not met**'} |"
+            for name, ratio in ratios]
+    out += ["", "Batch, ours/fastest peer: " + ", ".join(f"`{name}` {ratio:.2f}" for name, ratio in batch_ratios) + "."]
+    return "\n".join(out)
+
+
+def main():
+    print(section())
 
 
 if __name__ == "__main__":

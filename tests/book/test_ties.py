@@ -60,7 +60,7 @@ def test_the_introduction_prints_the_counts_the_records_give():
     source = (ROOT / "intro.md").read_text()
     assert re.search(r"\{tiecount\}`tied`", source), "intro.md must count the tied equations with {tiecount}, not by hand"
     page = " ".join(BeautifulSoup((HTML / "intro.html").read_text(), "html.parser").get_text().split())
-    said = re.search(r"Of the book's (\d+) numbered equations, (\d+) are checked this way\. The other (\d+)", page)
+    said = re.search(r"Of the book[’']s (\d+) numbered equations, (\d+) are checked this way\. The other (\d+)", page)
     assert said, "the built intro.html must say how many numbered equations are checked"
     _, tied, untied, total, _ = coverage()
     assert tuple(map(int, said.groups())) == (total, tied, untied), (

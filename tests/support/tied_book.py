@@ -3,6 +3,7 @@
 ``make book`` executes every chapter; each ``tie(...)`` and ``untied=`` declaration leaves a record
 in the cell's output (booktie.records). The build copies each executed notebook, outputs included,
 to _build/html/_sources/chapters/ (the chapter's .ipynb download), where the tests read them.
+A record is read with the book's notation, which importing this module registers (rotations_book).
 """
 
 from collections import defaultdict
@@ -11,6 +12,7 @@ from pathlib import Path
 
 import nbformat
 
+import rotations_book  # noqa: F401 (registers the book's notation, with which the records are read)
 from booktie.records import records_in
 from booktie.sources import chapter_equations
 
