@@ -9,6 +9,12 @@ error as usual, so a failing cell still fails the build with its traceback.
 Upstream: Jupyter Book 1 has no ``-j`` (jupyter-book issue #1735,
 https://github.com/jupyter-book/jupyter-book/issues/1735); MyST-NB itself is parallel-safe under
 ``sphinx-build -j``. Delete this extension when ``jupyter-book build`` passes a job count on.
+
+Measured against that alternative (2026-12-22, this book, 2-core AMD EPYC, load below 0.5, clean
+clone, empty jupyter-cache): ``jupyter-book build`` with this extension 199 s; ``jupyter-book config
+sphinx`` then ``sphinx-build -j 2`` without it 256 s, because Sphinx reads serially when any
+extension does not declare itself parallel-safe (``sphinx_multitoc_numbering``, which Jupyter Book
+adds, does not: "WARNING: doing serial read"), so myst-nb executed the notebooks one by one.
 """
 
 import multiprocessing
