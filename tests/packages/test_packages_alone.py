@@ -6,7 +6,8 @@ environment, and passes its own tests there.
 - booktie: its dependencies, none of the book's packages, and a renderer that MyST-NB can load
   without SymPy or lark; with its ``test`` and ``sphinx`` extras, tests/booktie/ and its doctests.
 - rotations-grader: rigidbody and its own runtime dependencies, none of the book's tooling; every
-  runtime module imports, and ``python -m grading --help`` answers.
+  runtime module imports, ``python -m grading --help`` answers, and with its ``test`` extra its
+  runtime doctests and tests/grading/test_grading.py pass.
 
 Versions are pinned by constraints.txt and the exact pins of requirements.txt. pip installs from the
 configured index (package installs are the one use of the network the tests allow); nothing else does.
@@ -112,7 +113,7 @@ def test_booktie_installs_without_the_book_and_passes_its_tests(tmp_path):
     assert " passed" in out and "failed" not in out, out[-2000:]
 
 
-def test_the_grader_installs_with_its_runtime_alone(tmp_path):
+def test_the_grader_installs_with_its_runtime_alone_and_passes_its_tests(tmp_path):
     python = fresh_venv(tmp_path)
     install(python, tmp_path, source(tmp_path, "rigidbody"), source(tmp_path, "grading"))
     installed = distributions(python)
@@ -123,3 +124,14 @@ def test_the_grader_installs_with_its_runtime_alone(tmp_path):
                       "    if m.name != 'grading.__main__' and '.authoring' not in m.name:\n"
                       "        importlib.import_module(m.name)")
     assert "grade" in run(python, "-m", "grading", "--help")
+    # its tests: the runtime's doctests (authoring is for a checkout) and the grader's own test file,
+    # grading this checkout's masters (GRADING_SOLUTIONS) in the sandbox
+    install(python, tmp_path, source(tmp_path, "grading", "[test]"))
+    package = Path(run(python, "-c", "import grading; print(grading.__path__[0])").strip())
+    ini = tmp_path / "pytest.ini"
+    ini.write_text("[pytest]\ndoctest_optionflags = NORMALIZE_WHITESPACE\n")
+    out = run(python, "-m", "pytest", "-q", "-p", "no:cacheprovider", "--noconftest", "-c", str(ini), "--rootdir", str(ROOT),
+              str(ROOT / "tests" / "grading" / "test_grading.py"), "--doctest-modules", str(package),
+              f"--ignore={package / 'authoring'}", f"--ignore={package / '__main__.py'}", cwd=tmp_path,
+              PYTHONPATH=str(ROOT), GRADING_SOLUTIONS=str(ROOT / "solutions"))
+    assert " passed" in out and "failed" not in out, out[-2000:]
