@@ -185,7 +185,8 @@ def test_a_fifo_an_undecodable_name_and_a_formula_name_cost_only_their_rows(tmp_
     (tmp_path / os.fsdecode(b"caf\xe9.ipynb")).write_bytes(honest)
     (tmp_path / "=HYPERLINK(0).ipynb").write_bytes(honest)
     rows = grade_folder(tmp_path, "ex02-angular-velocity", tmp_path / "grades.csv")
-    assert [(r[0], float(r[1])) for r in rows] == [("'=HYPERLINK(0).ipynb", 10.0), ("caf\ufffd.ipynb", 10.0), ("fifo.ipynb", 0.0)]
+    assert [(r[0], r[1], float(r[2])) for r in rows] == [("'=HYPERLINK(0).ipynb", "%3DHYPERLINK%280%29.ipynb", 10.0),
+                                                         ("caf\ufffd.ipynb", "caf%E9.ipynb", 10.0), ("fifo.ipynb", "fifo.ipynb", 0.0)]
     assert "not a regular file" in rows[2][-3] and (tmp_path / "grades.csv").read_text().count("\n") == 4
 
 
@@ -291,3 +292,41 @@ def test_results_json_keeps_per_question_scores_failures_and_the_error_as_data(t
     assert scores["q1"] == 0 and scores["q2"] == 2 and sum(scores.values()) == results["score"] == 8
     assert {qid for qid, _, kind in results["extra_data"]["failures"] if kind == "not found"} >= {"q1"}
     assert error_text(results) == "" and json.loads(json.dumps(results)) == results
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="the chroot mode, where the server sets its own death signal, needs root")
+def test_a_server_outlives_the_thread_that_asked_for_it():
+    """A fork server's death signal (PR_SET_PDEATHSIG, which the chroot mode's server sets on itself)
+    follows the thread that started it; the pool starts every server on its own starter threads, so a
+    grading thread that ends (an executor shutting down) takes none along."""
+    import threading
+    import time
+
+    from grading.sandbox.outside.isolation import Chroot
+
+    with ServerPool(spares=0, isolation=Chroot()) as servers:
+        taken = []
+
+        def grading_thread():
+            server = servers.take()
+            server.ready()  # confined, its death signal set, while this thread lives
+            taken.append(server)
+
+        worker = threading.Thread(target=grading_thread)
+        worker.start()
+        worker.join()
+        time.sleep(0.5)  # a death signal, had one been sent, has been delivered
+        assert taken[0].alive, "the fork server died with the thread that asked for it"
+        taken[0].close()
+
+
+def test_resume_takes_each_score_from_its_results_not_from_an_edited_csv(tmp_path):
+    from grading.batch import grade_folder
+
+    (tmp_path / "alice.ipynb").write_bytes((Path(__file__).parent / "corpus" / "honest.ipynb").read_bytes())
+    csv_path = tmp_path / "grades.csv"
+    (first,) = grade_folder(tmp_path, "ex02-angular-velocity", csv_path)
+    assert float(first[2]) == 10.0
+    csv_path.write_text(csv_path.read_text().replace(",10.0,", ",20.0,", 1))  # an edited score, hash and version kept
+    (again,) = grade_folder(tmp_path, "ex02-angular-velocity", csv_path, resume=True)
+    assert again == first, "the resumed row is not the one its results.json gives"

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-from grading.batch import results_folder, results_name
+from grading.batch import file_key, results_folder, results_name
 from tests.support.hostile_notebooks import CORPUS, EXERCISE, GENERATED
 
 MANIFEST = json.loads((CORPUS / "manifest.json").read_text())
@@ -139,7 +139,9 @@ def graded(request, tmp_path_factory):
         helper.close()
     assert done.returncode == 0, done.stderr[-3000:]
     with open(csv_path, newline="") as f:
-        rows = {row["submission"]: row for row in csv.DictReader(f)}
+        by_file = {row["file"]: row for row in csv.DictReader(f)}
+    assert len(by_file) == len(MANIFEST), f"{len(by_file)} rows for {len(MANIFEST)} submissions"
+    rows = {name: by_file[file_key(Path(name))] for name in MANIFEST}  # each file's own row, whatever its name shows
     yield request.param, rows, results_folder(csv_path), done.stdout, helper.asked
     shutil.rmtree(folder, ignore_errors=True)
 
@@ -168,6 +170,13 @@ def test_every_results_json_is_strict_bounded_and_lists_every_question(graded):
         assert results["score"] == MANIFEST[name]["score"] and "\\ud" not in text and len(text) < 150_000, name
         if name != "empty.ipynb":
             assert len(results["tests"]) == count_listed_tests(), name
+
+
+def test_names_that_show_alike_say_which_file_they_are(graded):
+    _, rows, _, _, _ = graded
+    shown = [rows[name]["submission"] for name in ("M\udcfcller.ipynb", "M\udcf6ller.ipynb", "=ROUND(1).ipynb", "'=ROUND(1).ipynb")]
+    assert shown == ["M\ufffdller.ipynb (file M%FCller.ipynb)", "M\ufffdller.ipynb (file M%F6ller.ipynb)",
+                     "'=ROUND(1).ipynb (file %3DROUND%281%29.ipynb)", "'=ROUND(1).ipynb (file %27%3DROUND%281%29.ipynb)"]
 
 
 def test_broken_notebooks_explain_what_was_expected(graded):

@@ -81,7 +81,7 @@ def test_batch_command_writes_one_row_per_submission(tmp_path):
     assert [r["submission"] for r in rows] == ["honest.ipynb", "invalid_json.ipynb", "renamed.ipynb"]
     assert [float(r["score"]) for r in rows] == [10, 0, 8]
     questions = [f"q{k}" for k in range(1, 9)]
-    assert list(rows[0]) == ["submission", "score", "max_score", *questions, "error", "sha256", "grader"]
+    assert list(rows[0]) == ["submission", "file", "score", "max_score", *questions, "error", "sha256", "grader"]
     assert float(rows[2]["q1"]) == 0 and float(rows[2]["q2"]) == 2 and "not JSON" in rows[1]["error"]
 
 

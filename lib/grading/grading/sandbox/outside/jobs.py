@@ -76,6 +76,20 @@ class Session:
         self.close()
 
 
+def signal_name(number):
+    """A signal's name; a real-time signal, which has none of its own, by its offset from SIGRTMIN.
+
+    >>> signal_name(11), signal_name(signal.SIGRTMIN + 6), signal_name(99)
+    ('SIGSEGV', 'SIGRTMIN+6', 'signal 99')
+    """
+    try:
+        return signal.Signals(number).name
+    except ValueError:
+        if signal.SIGRTMIN < number < signal.SIGRTMAX:
+            return f"SIGRTMIN+{number - signal.SIGRTMIN}"
+        return f"signal {number}"
+
+
 def describe_exit(code, limits):
     """Why a child gave no reply, from its exit code."""
     if code < 0:
@@ -84,7 +98,7 @@ def describe_exit(code, limits):
             return f"stopped: it used more than the CPU time limit of {limits.cpu_seconds} s (an endless loop?)"
         if sig == signal.SIGXFSZ:
             return "stopped: its answers were larger than the grader reads"
-        return f"the child process was killed by signal {signal.Signals(sig).name}"
+        return f"the child process was killed by signal {signal_name(sig)}"
     return (f"the child process exited (code {code}) before reporting any result: "
             "does the code call sys.exit(), os._exit() or exit() at import, or crash the interpreter?")
 
