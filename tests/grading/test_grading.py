@@ -330,3 +330,15 @@ def test_resume_takes_each_score_from_its_results_not_from_an_edited_csv(tmp_pat
     csv_path.write_text(csv_path.read_text().replace(",10.0,", ",20.0,", 1))  # an edited score, hash and version kept
     (again,) = grade_folder(tmp_path, "ex02-angular-velocity", csv_path, resume=True)
     assert again == first, "the resumed row is not the one its results.json gives"
+
+
+def test_a_named_mistake_must_fit_strictly_better_than_the_plain_miss():
+    from grading.compare import NEGATED, diagnose
+
+    class Question:  # compared entrywise, to an absolute 1e-12
+        compare = staticmethod(Allclose(atol=1e-12, rtol=0))
+
+    expected = np.array([1e-9])  # a naive arccos angle, near 0
+    alternatives = [(NEGATED.name, NEGATED.answer(expected, (), None))]
+    assert diagnose(Question, np.array([0.0]), expected, alternatives, atol=1e-12) == ""
+    assert diagnose(Question, np.array([-1e-9]), expected, alternatives, atol=1e-12) == NEGATED.name

@@ -191,12 +191,15 @@ def looks_like(arr, mistake, atol=None):
 def diagnose(question, actual, expected, alternatives, atol=None):
     """The name of the first common mistake that ``actual`` matches (``alternatives``: their answers), or ''.
 
-    A mistake must be wrong by the question's own comparison; the answer matches it by :func:`looks_like`.
+    A mistake must be wrong by the question's own comparison; the answer matches it by :func:`looks_like`
+    and fits it strictly better than it fits the right answer (an answer of 0 against an expected 1e-9
+    is a plain miss, not "the negative of the answer").
     """
     for name, alternative in alternatives:
         if alternative is None or question.compare(alternative, expected, atol=atol).ok:
             continue
         arr = as_numbers(actual, alternative)
-        if not isinstance(arr, Verdict) and looks_like(arr, alternative, atol):
+        if (not isinstance(arr, Verdict) and looks_like(arr, alternative, atol)
+                and np.max(np.abs(arr - alternative), initial=0.0) < np.max(np.abs(arr - expected), initial=0.0)):
             return name
     return ""
