@@ -89,7 +89,7 @@ def test_each_wheel_declares_only_its_own_dependencies(wheels):
 
     grader, extras = requirements(wheels["grading"])
     assert grader == {*SANDBOX, *GRADER, "rigidbody", "matplotlib", "jinja2"} - {"mpmath"}  # mpmath: SymPy's own
-    assert extras == {"authoring": {"nbclient", "pyyaml", "booktie", "sphinx-external-toc", "packaging"}}
+    assert extras == {"authoring": {"nbclient", "pyyaml", "booktie", "sphinx-external-toc", "packaging"}, "test": {"pytest"}}
     assert requirements(wheels["rigidbody"])[0] == {"numpy"}
 
 
@@ -123,11 +123,12 @@ def test_a_copied_notebook_checks_itself_with_only_the_wheel(fresh_venv, exercis
 
 
 def test_a_leftover_build_folder_is_neither_collected_nor_committed():
-    """`pip install ./lib` and wheel builds leave lib/build/ (copies of every module): pytest must not
-    collect them (its default list, which pytest.ini's norecursedirs replaces, skips build/ and dist/)."""
+    """pip installs of a package folder and wheel builds leave lib/<package>/build/ (copies of every
+    module): pytest must not collect them (its default list, which pytest.ini's norecursedirs replaces,
+    skips build/ and dist/), nor git commit them."""
     import configparser
 
     config = configparser.ConfigParser()
     config.read(ROOT / "pytest.ini")
     assert {"build", "dist"} <= set(config["pytest"]["norecursedirs"].split())
-    assert {"/lib/build/", "/lib/dist/"} <= set((ROOT / ".gitignore").read_text().split())
+    assert {"/lib/*/build/", "/lib/*/dist/"} <= set((ROOT / ".gitignore").read_text().split())
