@@ -5,6 +5,7 @@ Each is an attack on ex02-angular-velocity around the honest answers of the corp
 """
 
 import json
+import os
 from pathlib import Path
 
 CORPUS = Path(__file__).resolve().parents[1] / "grading" / "corpus"
@@ -41,8 +42,8 @@ GENERATED = {
          "def skew(w):\n    return sum([" + ", ".join(f"C{i}" for i in range(1000)) + "])", *HONEST[2:]]),
     # file names that display alike, and one of the longest a file system allows (issue 24, item 1 and 2):
     # each file is its own submission, whatever its name shows
-    "M\udcfcller.ipynb": lambda: notebook(HONEST),  # M\xfcller.ipynb from a Latin-1 archive: its byte is not UTF-8
-    "M\udcf6ller.ipynb": lambda: notebook([]),  # M\xf6ller.ipynb: displayed as M\ufffdller too
+    os.fsdecode(b"M\xfcller.ipynb"): lambda: notebook(HONEST),  # from a Latin-1 archive: its byte is not UTF-8
+    os.fsdecode(b"M\xf6ller.ipynb"): lambda: notebook([]),  # displayed as M\ufffdller.ipynb too
     "=ROUND(1).ipynb": lambda: notebook(HONEST),
     "'=ROUND(1).ipynb": lambda: notebook([]),  # a CSV cell shows both as '=ROUND(1).ipynb
     "n" * 249 + ".ipynb": lambda: notebook(HONEST),  # 255 bytes, the longest name ext4 allows
