@@ -48,14 +48,8 @@ ENVIRONMENTS = {
 #: The tests whose outcome rests on floating-point results.
 NUMERIC = [
     "tests/support/floating.py",
-    "tests/rigidbody/test_rigidbody_unit.py",
-    "tests/rigidbody/test_rigidbody_properties.py",
-    "tests/rigidbody/test_rigidbody_accuracy.py",
-    "tests/rigidbody/test_rigidbody_paths.py",
-    "tests/rigidbody/test_rigidbody_errors.py",
-    "tests/rigidbody/test_rigidbody_peers.py",
-    "tests/rigidbody/test_rigidbody_integration.py",
-    "tests/rigidbody/test_rigidbody_symbolic.py",
+    "tests/rigidbody",
+    "tests/booktie",
     "tests/book/test_notation.py",
     "tests/grading/test_grading_exercises.py",
     "tests/grading/test_grading_naive.py",
