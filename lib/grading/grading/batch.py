@@ -19,6 +19,7 @@ import json
 import os
 import threading
 import urllib.parse
+from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -108,9 +109,7 @@ def display_names(paths):
     "'=a.ipynb (file %27%3Da.ipynb)"
     """
     shown = {path: cell_text(path.name) for path in paths}
-    counts = {}
-    for text in shown.values():
-        counts[text] = counts.get(text, 0) + 1
+    counts = Counter(shown.values())
     return {path: f"{text} (file {file_key(path)})" if counts[text] > 1 else text for path, text in shown.items()}
 
 
