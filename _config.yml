@@ -63,6 +63,8 @@ sphinx:
     # The whole list (this key replaces Jupyter Book's default one): the default extensions
     # less sphinx_thebe, which points every page at a CDN, plus the book's own.
     booktie_notation: rotations_book.notation
+    # the ledger page's mutation figures, which tests/book/test_tie_mutations.py measures and writes
+    booktie_mutation_figures: tests/book/tie_mutation_figures.json
     extensions:
       - sphinx_togglebutton
       - sphinx_copybutton
@@ -137,3 +139,5 @@ sphinx:
         \setsansfont{FreeSans}[Extension=.otf, UprightFont=*, ItalicFont=*Oblique, BoldFont=*Bold, BoldItalicFont=*BoldOblique]
         \setmonofont{DejaVuSansMono}[Extension=.ttf, UprightFont=*, ItalicFont=*-Oblique, BoldFont=*-Bold, BoldItalicFont=*-BoldOblique, Scale=MatchLowercase]
       preamble: \usepackage{rotationsbook}
+      # code in \footnotesize, so that a line of 88 characters (tests/book/test_reading.py) fits the page unwrapped
+      fvset: \fvset{fontsize=\footnotesize}

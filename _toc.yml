@@ -20,4 +20,5 @@ parts:
       - file: running-exercises
       - file: instructors
       - file: library
+      - file: ledger
       - file: bibliography

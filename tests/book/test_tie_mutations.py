@@ -6,8 +6,13 @@ records (the chapter is not run again): a fast numeric screen at two random poin
 full symbolic tie only for what the screen lets through. A mutant is caught when some record's tie
 fails or the TeX cannot be read. What survives must be an equivalent mutant explained in
 tests/book/tie_mutation_allowlist.toml. The rewrites must pass the full symbolic tie.
+
+The figures go into tests/book/tie_mutation_figures.json, which the book's ledger page prints
+(booktie_mutation_figures in _config.yml): when they differ from what the test measured, the test
+writes the file anew and fails, so that the book never prints stale figures.
 """
 
+import json
 import os
 import tomllib
 from collections import Counter
@@ -23,6 +28,7 @@ from booktie.records import from_record
 from tests.support.tied_book import tied_equations
 
 ALLOWLIST = Path(__file__).with_name("tie_mutation_allowlist.toml")
+FIGURES = Path(__file__).with_name("tie_mutation_figures.json")
 #: The share of mutants that must be caught.
 MIN_CAUGHT = 0.95
 
@@ -97,6 +103,13 @@ def test_every_mutant_of_a_tied_equation_is_caught(capsys):
     assert not stale, f"{ALLOWLIST.name} explains mutants that are no longer generated or now caught:\n" + \
         "\n".join(f"{label}: {m}" for label, m in stale)
     assert sum(caught.values()) / total >= MIN_CAUGHT
+    figures = {"mutants": total, "caught": sum(caught.values()), "allow_listed": len(survivors) - len(unexplained),
+               "by_kind": {k: {"caught": caught[k], "mutants": kinds[k]} for k in sorted(kinds)}}
+    printed = json.loads(FIGURES.read_text(encoding="utf-8")) if FIGURES.exists() else None
+    if printed != figures:
+        FIGURES.write_text(json.dumps(figures, indent=1) + "\n", encoding="utf-8")
+    assert printed == figures, (f"the ledger printed the mutation figures {printed}, the test measured {figures}: "
+                                f"{FIGURES.name} is written anew; commit it and build the book again")
 
 
 def test_rewrites_that_keep_the_meaning_still_tie(capsys):

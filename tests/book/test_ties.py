@@ -8,17 +8,20 @@ display whose TeX changed while its code did not (so the chapter was not run aga
 `-W` build that `make test` runs first. Doing it again here cost about 110 s and could fail only
 where the build had."""
 
+import json
 import re
 
 import pytest
 from bs4 import BeautifulSoup
 
 from booktie.errors import TieError
+from booktie.marks import mark_of
 from booktie.records import from_record
 from booktie.sources import display_equations
 from tests.support.book import HTML
 from tests.support.tied_book import CHAPTERS, ROOT, book, tied_equations
 
+MUTATION_FIGURES = ROOT / "tests" / "book" / "tie_mutation_figures.json"
 #: The share of display equations that must be tied (the rest declared untied, with a reason).
 MIN_TIED = 0.85
 
@@ -55,16 +58,31 @@ def test_every_display_equation_is_tied_or_declared_untied(capsys):
     assert tied / total >= MIN_TIED, f"only {tied} of {total} display equations are tied (at least {MIN_TIED:.0%} must be)"
 
 
-def test_the_introduction_prints_the_counts_the_records_give():
-    """intro.md's counts are {tiecount} roles, filled in by the build from the tie records."""
-    source = (ROOT / "intro.md").read_text()
-    assert re.search(r"\{tiecount\}`tied`", source), "intro.md must count the tied equations with {tiecount}, not by hand"
-    page = " ".join(BeautifulSoup((HTML / "intro.html").read_text(), "html.parser").get_text().split())
-    said = re.search(r"Of the book[’']s (\d+) numbered equations, (\d+) are checked this way\. The other (\d+)", page)
-    assert said, "the built intro.html must say how many numbered equations are checked"
+def test_the_ledger_lists_every_label_with_the_mark_its_records_give():
+    """ledger.html, written by the build ({equation-ledger}): the book's counts, the mutation test's
+    figures, and one row per labelled display, its number linking to it, with its records' mark."""
+    page = BeautifulSoup((HTML / "ledger.html").read_text(), "html.parser")
+    text = " ".join(page.get_text().split())
+    said = re.search(r"The book has (\d+) labelled display equations: (\d+) are tied to their checks, and (\d+) "
+                     r"are declared untied", text)
+    assert said, "the built ledger.html must say how many labelled equations are tied and untied"
     _, tied, untied, total, _ = coverage()
     assert tuple(map(int, said.groups())) == (total, tied, untied), (
-        f"intro.html says {said.group(0)!r}; the book has {total} labelled display equations, {tied} tied, {untied} untied")
+        f"ledger.html says {said.group(0)!r}; the book has {total} labelled display equations, {tied} tied, {untied} untied")
+    figures = json.loads(MUTATION_FIGURES.read_text(encoding="utf-8"))
+    assert f"its ties catch {figures['caught']} of {figures['mutants']}" in text
+    equations, records = book()
+    expected = {eq.label: mark_of(records[eq.label]) for eq in equations if eq.label}
+    rows = {}
+    for row in page.select("table.booktie-ledger tbody tr"):
+        number, _, how = row.find_all("td")
+        href = number.find("a")["href"]
+        assert "#equation-" in href, f"the ledger's link {href!r} does not point at an equation"
+        rows[href.split("#equation-", 1)[1]] = " ".join(how.get_text().split())
+    assert set(rows) == set(expected), f"ledger rows {sorted(set(rows) ^ set(expected))} differ from the labels"
+    wrong = {label: how for label, how in rows.items() if not how.startswith(expected[label].text)}
+    assert not wrong, f"ledger rows whose mark is not their records': {wrong}"
+    assert sum(how.startswith("untied") for how in rows.values()) == untied
 
 
 def test_a_record_ties_again_and_catches_a_flipped_sign():

@@ -7,10 +7,12 @@ import nbformat
 import pytest
 import sympy as sp
 
+from booktie import checks
 from booktie.checks import tie, untied
 from booktie.errors import TieError
+from booktie.marks import Mark, mark_of
 from booktie.mutate import mutants, rewrites
-from booktie.records import from_record, record, records_in
+from booktie.records import from_record, record, records_by_cell, records_in
 from booktie.renderer import MIME, HideTieRecords
 from booktie.sources import display_equations, find_equation
 from booktie.tie import Tie
@@ -101,3 +103,24 @@ def test_records_are_found_in_a_notebook_and_hidden_from_the_page():
     assert HideTieRecords.handle_mime(None, Output(), False) == []
     Output.mime_type = "text/plain"
     assert HideTieRecords.handle_mime(None, Output(), False) is None
+
+
+def test_an_untied_record_says_how_its_check_checks_and_the_mark_says_it(monkeypatch):
+    published = []
+    monkeypatch.setattr(checks, "publish", lambda data, summary: published.append(data))
+    checks.check_numeric("eq-bound", [1.0], [1.0], atol=1e-9, untied="an inequality")
+    checks.check_property("eq-set", True, "a set", untied="a set")
+    assert [(d["label"], d["checked"]) for d in published] == [("eq-bound", "numerically, atol 1e-09"),
+                                                               ("eq-set", "as a property")]
+    assert mark_of(published[:1]) == Mark("untied", "untied: checked numerically, atol 1e-09", "an inequality")
+    tied = record(Tie("eq-double", [2 * x], {"x": x}), "x + x = 2x")
+    assert mark_of([tied]).text == "checked: symbolic"
+    with pytest.raises(ValueError, match="has none"):
+        mark_of([])
+
+
+def test_records_are_found_with_the_index_of_their_cell():
+    data = record(Tie("eq-double", [2 * x], {"x": x}), "x + x = 2x")
+    cells = [nbformat.v4.new_markdown_cell("text"), nbformat.v4.new_code_cell("x = 1"),
+             nbformat.v4.new_code_cell("tie(...)", outputs=[nbformat.v4.new_output("display_data", data={MIME: data})])]
+    assert records_by_cell(nbformat.v4.new_notebook(cells=cells)) == [(2, data)]

@@ -47,7 +47,7 @@ def check_equation(label, lhs, rhs, unit=None, untied=None):
         if simplified != 0:
             raise AssertionError(f"{label} fails: entry ({i}, {j}) of lhs - rhs is {simplified}, not 0")
     print(f"{label}: holds symbolically")
-    _declare_untied(label, untied)
+    _declare_untied(label, untied, "symbolically")
 
 
 def check_numeric(label, actual, expected, atol=1e-12, untied=None):
@@ -72,7 +72,7 @@ def check_numeric(label, actual, expected, atol=1e-12, untied=None):
         where = tuple(int(i) for i in np.unravel_index(np.argmax(err), err.shape))
         raise AssertionError(f"{label} fails: entry {where} differs by {err[where]:.3g} (atol {atol:g})")
     print(f"{label}: holds numerically (atol {atol:g})")
-    _declare_untied(label, untied)
+    _declare_untied(label, untied, f"numerically, atol {atol:g}")
 
 
 def check_property(label, condition, description, untied=None):
@@ -84,12 +84,12 @@ def check_property(label, condition, description, untied=None):
     if not bool(condition):
         raise AssertionError(f"{label} fails: expected {description}")
     print(f"{label}: {description}")
-    _declare_untied(label, untied)
+    _declare_untied(label, untied, "as a property")
 
 
-def _declare_untied(label, reason):
+def _declare_untied(label, reason, checked):
     if reason is not None:
-        untied(label, reason)
+        untied(label, reason, checked)
 
 
 def _as_matrix(value):
@@ -148,8 +148,9 @@ def tie(label, *derived, bind=None, unit=None, trig=None, time=None, series=None
     publish(record(the_tie, tex), f"{label}: the displayed equation is tied to its check ({sides} sides{numeric})")
 
 
-def untied(label, reason):
-    """Declare ``label`` untied (it cannot be read into sympy: a set, a limit, an inequality), saying why."""
+def untied(label, reason, checked=None):
+    """Declare ``label`` untied (it cannot be read into sympy: a set, a limit, an inequality), saying why,
+    and, when a check stands in for the tie, how that check checks it (``checked``)."""
     if not isinstance(reason, str) or not reason.strip():
         raise TieError(f"{label}: an untied equation needs a one-line reason")
-    publish(untied_record(label, reason.strip()), f"{label}: not tied to its TeX ({reason.strip()})")
+    publish(untied_record(label, reason.strip(), checked), f"{label}: not tied to its TeX ({reason.strip()})")

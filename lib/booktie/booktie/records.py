@@ -57,8 +57,13 @@ def record(tie_, tex):
     }
 
 
-def untied_record(label, reason):
-    return {"label": label, "status": "untied", "reason": reason}
+def untied_record(label, reason, checked=None):
+    """The record of a display declared untied: why, and how its check checks it instead
+    (``checked``: "symbolically", "numerically, atol 1e-12", "as a property"; None: no check)."""
+    data = {"label": label, "status": "untied", "reason": reason}
+    if checked:
+        data["checked"] = checked
+    return data
 
 
 def from_record(data):
@@ -74,15 +79,20 @@ def from_record(data):
     )
 
 
-def records_in(notebook):
-    """The tie records in an executed notebook's outputs, in order."""
+def records_by_cell(notebook):
+    """(index of the cell in ``notebook.cells``, record) for every tie record in its outputs, in order."""
     found = []
-    for cell in notebook.cells:
+    for index, cell in enumerate(notebook.cells):
         for output in cell.get("outputs", []):
             data = output.get("data", {}) if output.get("output_type") in ("display_data", "execute_result") else {}
             if MIME in data:
-                found.append(data[MIME] if isinstance(data[MIME], dict) else json.loads(data[MIME]))
+                found.append((index, data[MIME] if isinstance(data[MIME], dict) else json.loads(data[MIME])))
     return found
+
+
+def records_in(notebook):
+    """The tie records in an executed notebook's outputs, in order."""
+    return [data for _, data in records_by_cell(notebook)]
 
 
 def publish(data, summary):

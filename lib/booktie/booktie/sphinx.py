@@ -9,22 +9,32 @@ shows again, wherever it differs from the TeX the record was tied to. A labelled
 with no tie and no ``untied=`` declaration, or one that no longer ties, is a warning, and the
 book's ``-W`` build fails with the tie's message (label, displayed TeX, both expressions, entry).
 
-The role ``{tiecount}`what``` writes a count of the whole book into the text, taken from the same
-records, so that no sentence about the book's equations is typed by hand: ``labelled`` (labelled
-display equations), ``tied`` (tied to their checks), ``untied`` (declared untied, with a reason).
+For the reader, each labelled display carries a mark that says how it is checked
+(:mod:`booktie.marks`) and, in the HTML, links to its check; a code cell tagged ``check`` is folded
+behind "Show the check of (n.k)" (give it MyST-NB's ``hide-cell`` tag too, so that the notebook
+carries the fold) and is left out of the PDF, which keeps the marks.
+
+No sentence about the book's equations is typed by hand. The directive ``{equation-ledger}`` writes
+the ledger: every labelled display of the book, its number (a link), its chapter and how it is
+checked, after the book's counts (labelled, tied, untied) and, when the configuration value
+``booktie_mutation_figures`` names the JSON file that the mutation test writes, its figures.
 """
 
 import importlib
+import json
 from collections import defaultdict
 from contextlib import suppress
 from pathlib import Path
 
 import nbformat
 from docutils import nodes
+from sphinx.transforms.post_transforms import SphinxPostTransform
 from sphinx.util import logging
+from sphinx.util.docutils import SphinxDirective
 
 from .errors import TieError
-from .records import from_record, records_in
+from .marks import mark_of
+from .records import from_record, records_by_cell
 
 logger = logging.getLogger(__name__)
 
@@ -52,63 +62,92 @@ def _same(a, b):
     return " ".join((a or "").split()) == " ".join((b or "").split())
 
 
-#: What {tiecount} can count.
-COUNTS = ("labelled", "tied", "untied")
+#: The tag of a code cell that checks equations (folded in the HTML, left out of the PDF).
+CHECK_TAG = "check"
+#: Where this extension's CSS and JavaScript are.
+STATIC = Path(__file__).with_name("static")
 
 
-class tie_count(nodes.Inline, nodes.TextElement):  # in lower case, as docutils names its nodes
-    """A count of the whole book, filled in once every page has been read."""
+class tie_mark(nodes.Inline, nodes.TextElement):  # in lower case, as docutils names its nodes
+    """How a display is checked, beside it; ``refid``: the check's cell (HTML only), ``reason``: why untied."""
 
 
-def tiecount_role(name, rawtext, text, lineno, inliner, options=None, content=None):
-    what = text.strip()
-    if what not in COUNTS:
-        message = inliner.reporter.error(f"{{tiecount}} counts one of {', '.join(COUNTS)}; got {what!r}", line=lineno)
-        return [inliner.problematic(rawtext, rawtext, message)], [message]
-    env = inliner.document.settings.env
-    _counting_pages(env).add(env.docname)
-    return [tie_count(rawtext, "", what=what)], []
+class equation_ledger(nodes.General, nodes.Element):
+    """The ledger of the book's equations, filled in once every page has been read."""
 
 
-def _counting_pages(env):
-    if not hasattr(env, "booktie_counting_pages"):
-        env.booktie_counting_pages = set()
-    return env.booktie_counting_pages
+class LedgerDirective(SphinxDirective):
+    """``{equation-ledger}``: the table of every labelled display of the book and how it is checked."""
+
+    def run(self):
+        _book_wide_pages(self.env).add(self.env.docname)
+        figures = self.config.booktie_mutation_figures
+        if figures:
+            self.env.note_dependency(str(Path(self.env.srcdir) / figures))
+        return [equation_ledger()]
 
 
-def recount(app, env, added, changed, removed):
-    """The pages that print a count are written again whenever any page was read again."""
-    return sorted(_counting_pages(env)) if added | changed | removed else []
+def _book_wide_pages(env):
+    """The pages that print the ledger of the whole book."""
+    if not hasattr(env, "booktie_book_wide_pages"):
+        env.booktie_book_wide_pages = set()
+    return env.booktie_book_wide_pages
 
 
-def _counts(env):
-    if not hasattr(env, "booktie_counts"):
-        env.booktie_counts = {}
-    return env.booktie_counts
+def rewrite_book_wide_pages(app, env, added, changed, removed):
+    """The pages that print the ledger are written again whenever any page was read again."""
+    return sorted(_book_wide_pages(env)) if added | changed | removed else []
+
+
+def _marks(env):
+    """{docname: [(label, Mark or None)]}: every labelled display of each page, in order."""
+    if not hasattr(env, "booktie_marks"):
+        env.booktie_marks = {}
+    return env.booktie_marks
+
+
+def _check_cells(doctree):
+    """{cell index: the code cell's container} for the cells tagged ``check``."""
+    return {node["cell_index"]: node for node in doctree.findall(nodes.container)
+            if node.get("nb_element") == "cell_code"
+            and CHECK_TAG in (node.get("cell_metadata") or {}).get("tags", [])}
 
 
 def check_ties(app, doctree):
     notebook = executed_notebook(app, app.env.docname)
     if notebook is None:
         return
-    records = defaultdict(list)
-    for data in records_in(notebook):
+    records, cell_of = defaultdict(list), {}
+    for index, data in records_by_cell(notebook):
         records[data["label"]].append(data)
-    counts = dict.fromkeys(COUNTS, 0)
-    for node in doctree.findall(nodes.math_block):
+        cell_of.setdefault(data["label"], index)
+    cells = _check_cells(doctree)
+    for label, index in cell_of.items():
+        if index in cells:
+            cells[index].setdefault("booktie_labels", []).append(label)
+    for cell in cells.values():
+        if cell.get("booktie_labels"):
+            cell["ids"].append(f"check-{cell['booktie_labels'][0]}")
+    marks = []
+    for node in list(doctree.findall(nodes.math_block)):
         label, tex = node.get("label"), node.astext().strip()
         if not label:
             continue
-        counts["labelled"] += 1
         found = records.get(label)
         if not found:
             logger.warning(f"{label}: no check ties this display equation or declares it untied "
                            "(booktie.checks.tie, or untied='reason' in a check)", location=node, type="ties")
+            marks.append((label, None))
             continue
-        if any(r["status"] == "untied" for r in found):
-            counts["untied"] += 1
+        mark = mark_of(found)
+        marks.append((label, mark))
+        cell = cells.get(cell_of[label])
+        target = f"check-{cell['booktie_labels'][0]}" if cell is not None else None
+        node.parent.insert(node.parent.index(node) + 1, nodes.paragraph(
+            "", "", tie_mark("", mark.text, refid=target, reason=mark.reason, status=mark.status),
+            classes=["booktie-mark-line"]))
+        if mark.status == "untied":
             continue
-        counts["tied"] += 1
         for data in found:
             if _same(data.get("tex"), tex):
                 continue  # tied to exactly this TeX when the chapter ran
@@ -116,26 +155,158 @@ def check_ties(app, doctree):
                 from_record(data).check(tex)
             except TieError as exc:
                 logger.warning(str(exc), location=node, type="ties")
+    _marks(app.env)[app.env.docname] = marks
 
 
-    _counts(app.env)[app.env.docname] = counts
+def forget_marks(app, env, docname):
+    _marks(env).pop(docname, None)
+    _book_wide_pages(env).discard(docname)
 
 
-def forget_counts(app, env, docname):
-    _counts(env).pop(docname, None)
-    _counting_pages(env).discard(docname)
+def merge_marks(app, env, docnames, other):
+    _marks(env).update({d: m for d, m in _marks(other).items() if d in docnames})
+    _book_wide_pages(env).update(d for d in _book_wide_pages(other) if d in docnames)
 
 
-def merge_counts(app, env, docnames, other):
-    _counts(env).update({d: c for d, c in _counts(other).items() if d in docnames})
-    _counting_pages(env).update(d for d in _counting_pages(other) if d in docnames)
+def book_counts(env):
+    """The book's labelled displays, and how many of them are tied and untied."""
+    entries = [mark for marks in _marks(env).values() for _, mark in marks]
+    return {"labelled": len(entries), "tied": sum(1 for m in entries if m and m.status == "tied"),
+            "untied": sum(1 for m in entries if m and m.status == "untied")}
 
 
-def fill_counts(app, doctree, docname):
-    """Replace every {tiecount} by the book's count, summed over every page read."""
-    per_page = _counts(app.env).values()
-    for node in list(doctree.findall(tie_count)):
-        node.replace_self(nodes.Text(str(sum(c[node["what"]] for c in per_page))))
+def equation_number(env, docname, label):
+    """The number the book prints for the display ``label`` of ``docname`` (such as "2.3"), or None."""
+    number = env.toc_fignumbers.get(docname, {}).get("displaymath", {}).get(f"equation-{label}")
+    return ".".join(map(str, number)) if number else None
+
+
+class FoldChecks(SphinxPostTransform):
+    """HTML: each check cell folds behind "Show the check of (n.k)", before MyST-NB builds the fold."""
+
+    default_priority = 190  # MyST-NB's HideInputCells, which reads the prompts, runs at 199
+    formats = ("html",)
+
+    def run(self, **kwargs):
+        for cell in _check_cells(self.document).values():
+            if not cell.get("hide_mode"):
+                continue
+            numbers = [equation_number(self.env, self.env.docname, label) for label in cell.get("booktie_labels", [])]
+            numbers = [f"({n})" for n in numbers if n]
+            of = f" of {', '.join(numbers[:-1])} and {numbers[-1]}" if len(numbers) > 1 else \
+                f" of {numbers[0]}" if numbers else ""
+            cell["prompt_show"], cell["prompt_hide"] = f"Show the check{of}", f"Hide the check{of}"
+
+
+class LeaveChecksOut(SphinxPostTransform):
+    """The PDF: no check cell; the marks stay, as text."""
+
+    default_priority = 190
+    formats = ("latex",)
+
+    def run(self, **kwargs):
+        for cell in _check_cells(self.document).values():
+            cell.parent.remove(cell)
+        for mark in self.document.findall(tie_mark):
+            mark["refid"] = None
+
+
+def fill_ledger(app, doctree, docname):
+    """Replace the ledger's placeholder by its table, made from every page read."""
+    for node in list(doctree.findall(equation_ledger)):
+        node.replace_self(ledger(app, docname, book_counts(app.env)))
+
+
+def _mutation_figures(app):
+    name = app.config.booktie_mutation_figures
+    if not name:
+        return None
+    path = Path(app.srcdir) / name
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        logger.warning(f"booktie_mutation_figures: cannot read {path} ({exc}); the mutation test writes it",
+                       type="ties")
+        return None
+
+
+def ledger(app, fromdocname, counts):
+    """The ledger's nodes: the counts, the mutation figures, and one row per labelled display."""
+    env, found = app.env, []
+    for docname, marks in _marks(env).items():
+        for label, mark in marks:
+            number = equation_number(env, docname, label)
+            key = tuple(int(n) for n in number.split(".")) if number else (10**6,)
+            found.append((key, docname, label, number, mark))
+    text = (f"The book has {counts['labelled']} labelled display equations: {counts['tied']} are tied to their "
+            f"checks, and {counts['untied']} are declared untied, each with its reason and the check that "
+            "stands in for the tie.")
+    figures = _mutation_figures(app)
+    if figures:
+        text += (f" The mutation test makes every single-edit typo of each tied display (a sign, an index, a "
+                 f"coefficient, a transpose, a function, ...): its ties catch {figures['caught']} of "
+                 f"{figures['mutants']}; each of the other {figures['mutants'] - figures['caught']} leaves "
+                 "the equation's meaning unchanged, and the test's allow-list says why.")
+    table = nodes.table(classes=["booktie-ledger"])
+    group = nodes.tgroup(cols=3)
+    table += group
+    group.extend(nodes.colspec(colwidth=width) for width in (12, 38, 50))
+    group += nodes.thead("", _row("Equation", "Chapter", "How it is checked"))
+    body = nodes.tbody()
+    group += body
+    for _, docname, label, number, mark in sorted(found, key=lambda item: item[0]):
+        uri = app.builder.get_relative_uri(fromdocname, docname) + f"#equation-{label}"
+        link = nodes.reference("", f"({number})" if number else label, internal=True, refuri=uri)
+        title = env.titles.get(docname)
+        how = "no check" if mark is None else mark.text + (f" ({mark.reason})" if mark.reason else "")
+        body += _row(link, title.astext() if title else docname, how)
+    return [nodes.paragraph("", text), table]
+
+
+def _row(*cells):
+    row = nodes.row()
+    for cell in cells:
+        entry = nodes.entry()
+        entry += nodes.paragraph("", "", cell if isinstance(cell, nodes.Node) else nodes.Text(cell))
+        row += entry
+    return row
+
+
+def visit_mark_html(self, node):
+    attributes = {"class": f"booktie-mark booktie-{node['status']}"}
+    if node.get("reason"):
+        attributes["title"] = f"untied: {node['reason']}"
+    if node.get("refid"):
+        self.body.append(self.starttag(node, "a", "", href=f"#{node['refid']}", **attributes))
+    else:
+        self.body.append(self.starttag(node, "span", "", **attributes))
+
+
+def depart_mark_html(self, node):
+    self.body.append("</a>" if node.get("refid") else "</span>")
+
+
+def visit_mark_latex(self, node):
+    self.body.append(r"\par{\hfillootnotesize ")
+
+
+def depart_mark_latex(self, node):
+    self.body.append("}")
+
+
+def visit_mark_text(self, node):
+    pass
+
+
+def depart_mark_text(self, node):
+    pass
+
+
+def add_static(app):
+    if app.builder.format == "html":
+        app.config.html_static_path.append(str(STATIC))
+        app.add_css_file("booktie.css")
+        app.add_js_file("booktie.js")
 
 
 def register_notation(app, config):
@@ -146,12 +317,18 @@ def register_notation(app, config):
 
 def setup(app):
     app.add_config_value("booktie_notation", None, "env")
+    app.add_config_value("booktie_mutation_figures", None, "env")
     app.connect("config-inited", register_notation)
+    app.connect("builder-inited", add_static)
     app.connect("doctree-read", check_ties)
-    app.add_node(tie_count)
-    app.add_role("tiecount", tiecount_role)
-    app.connect("env-purge-doc", forget_counts)
-    app.connect("env-merge-info", merge_counts)
-    app.connect("env-get-outdated", recount)
-    app.connect("doctree-resolved", fill_counts)
+    app.add_node(equation_ledger)
+    app.add_node(tie_mark, html=(visit_mark_html, depart_mark_html), latex=(visit_mark_latex, depart_mark_latex),
+                 text=(visit_mark_text, depart_mark_text))
+    app.add_directive("equation-ledger", LedgerDirective)
+    app.add_post_transform(FoldChecks)
+    app.add_post_transform(LeaveChecksOut)
+    app.connect("env-purge-doc", forget_marks)
+    app.connect("env-merge-info", merge_marks)
+    app.connect("env-get-outdated", rewrite_book_wide_pages)
+    app.connect("doctree-resolved", fill_ledger)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -38,6 +38,8 @@ from .syntax import TexError, parse_equation
 #: to count as nonzero, 1e-18 relative in the mutation screen, 1e-25 in a domain) are not float64
 #: error bounds: an expression that vanishes evaluates to about 1e-30 of its scale, far below each.
 PROBE_DIGITS = 30
+#: How many random points of a declared domain settle a side that sympy cannot (to 25 digits).
+DOMAIN_PROBES = 16
 
 
 # --- the comparison ---------------------------------------------------------------------------
@@ -178,7 +180,7 @@ class Tie:
                 pass
         return sp.expand(numerator)
 
-    def vanishes_in_domain(self, expr, points=16):
+    def vanishes_in_domain(self, expr, points=DOMAIN_PROBES):
         """Whether ``expr`` is 0 to 25 digits at random points of the declared domain (for what sympy
         cannot settle, such as atan2(sin t, cos t) = t on [0, pi]); used only when ``domain`` is given."""
         for seed in range(points):
