@@ -2,6 +2,7 @@
 existing equation of the book, documents every parameter and names the formula a one-item call runs, and the appendix page
 (library.md, built by `make book`) shows every one of them."""
 
+import importlib
 import inspect
 import re
 from pathlib import Path
@@ -18,6 +19,13 @@ BUILT_PAGE = ROOT / "_build" / "html" / "library.html"
 #: the labels of the book's display equations, read as the book reads them (booktie.sources)
 LABELS = {eq.label for chapter in (ROOT / "chapters").glob("*.md") for eq in chapter_equations(chapter) if eq.label}
 SECTIONS = ("Parameters", "Returns", "Raises", "Examples")
+#: the longest code line the PDF edition prints without wrapping it (it wraps past about 90 characters)
+PDF_CODE_WIDTH = 88
+_PAGE_TEXT = PAGE.read_text(encoding="utf-8")
+#: the functions library.md documents with autofunction, e.g. "rigidbody.skew"
+AUTOFUNCTIONS = re.findall(r"^\.\. autofunction:: ([\w.]+)$", _PAGE_TEXT, re.M)
+#: (file, object) of each literalinclude with a :pyobject: in library.md, e.g. ("lib/rigidbody/rigidbody/formulas.py", "rot")
+PYOBJECTS = re.findall(r"^```\{literalinclude\} (\S+)\n(?::\w+:.*\n)*?:pyobject: ([\w.]+)$", _PAGE_TEXT, re.M)
 
 
 def docstring(name):
@@ -82,6 +90,55 @@ def test_the_library_page_lists_every_public_function():
         assert re.search(rf"^   {name}$", text, re.M), f"library.md: {name} missing from the summary"
         assert f".. autofunction:: rigidbody.{name}\n" in text, f"library.md: no autofunction for {name}"
     assert ".. automodule:: rigidbody.plot\n   :members:" in text
+
+
+def documented(name):
+    """The object a dotted name of library.md stands for: "rigidbody.skew" -> rigidbody.skew."""
+    module, attribute = name.rsplit(".", 1)
+    return getattr(importlib.import_module(module), attribute)
+
+
+def module_of(path):
+    """The imported module of a source file of the repository, named by the packages (folders with
+    an __init__.py) that hold it: lib/rigidbody/rigidbody/formulas.py -> rigidbody.formulas."""
+    path = (ROOT / path).resolve()
+    parts = [path.stem]
+    folder = path.parent
+    while (folder / "__init__.py").exists():
+        parts.insert(0, folder.name)
+        folder = folder.parent
+    module = importlib.import_module(".".join(parts))
+    assert Path(module.__file__).resolve() == path, f"{path} is not the file of the imported {module.__name__}"
+    return module
+
+
+def too_wide(lines):
+    return [f"{len(line)}: {line}" for line in lines if len(line) > PDF_CODE_WIDTH]
+
+
+def test_the_width_tests_found_the_documented_functions_and_included_formulas():
+    assert len(AUTOFUNCTIONS) >= len(rb.__all__)
+    assert {name for _, name in PYOBJECTS} >= {"rot", "exp3", "log3"}
+
+
+@pytest.mark.parametrize("name", AUTOFUNCTIONS)
+def test_each_documented_example_fits_the_pdf_width(name):
+    """Every line of the Examples of a function on the library page (doctests, their output, their
+    comments) fits the PDF edition's code width, as the page renders it (inspect.cleandoc)."""
+    examples = sections(inspect.getdoc(documented(name))).get("Examples", [])
+    wide = too_wide(examples)
+    assert not wide, f"{name}: Examples lines over {PDF_CODE_WIDTH} characters:\n" + "\n".join(wide)
+
+
+@pytest.mark.parametrize(("path", "name"), PYOBJECTS)
+def test_each_included_source_fits_the_pdf_width(path, name):
+    """Every line of the source library.md shows with literalinclude :pyobject: (docstring
+    included) fits the PDF edition's code width."""
+    obj = module_of(path)
+    for attribute in name.split("."):
+        obj = getattr(obj, attribute)
+    wide = too_wide(inspect.getsource(obj).splitlines())
+    assert not wide, f"{path}::{name}: source lines over {PDF_CODE_WIDTH} characters:\n" + "\n".join(wide)
 
 
 @pytest.mark.book

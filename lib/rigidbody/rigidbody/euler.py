@@ -86,7 +86,8 @@ def euler_zyx_from_rotation(path, R):
     >>> np.round(euler_zyx_from_rotation(rotation_from_euler_zyx([0.1, -0.2, 0.3])), 12)
     array([ 0.1, -0.2,  0.3])
     >>> c, s = np.cos(0.5), np.sin(0.5)
-    >>> locked = [[0.0, -s, c], [0.0, c, s], [-1.0, 0.0, 0.0]]  # Rot(z, 0.5) Rot(y, pi/2): alpha - gamma = 0.5
+    >>> # Rot(z, 0.5) Rot(y, pi/2): alpha - gamma = 0.5
+    >>> locked = [[0.0, -s, c], [0.0, c, s], [-1.0, 0.0, 0.0]]
     >>> np.round(euler_zyx_from_rotation(locked), 12) + 0.0
     array([ 0.        ,  1.57079633, -0.5       ])
     """
@@ -153,7 +154,8 @@ def euler_zyx_rate_map(path, angles, frame="s"):
     array([[0., 0., 1.],
            [0., 1., 0.],
            [1., 0., 0.]])
-    >>> round(float(np.linalg.det(euler_zyx_rate_map([0.3, np.pi / 2, -1.0], frame="b"))), 12) + 0.0
+    >>> E_b = euler_zyx_rate_map([0.3, np.pi / 2, -1.0], frame="b")
+    >>> round(float(np.linalg.det(E_b)), 12) + 0.0
     0.0
     """
     if frame not in ("s", "b"):

@@ -184,13 +184,14 @@ def largest_magnitude(A):
 # --- the exponential: Rodrigues' formula (eq-rodrigues) in half angles (eq-half-angle) ---------
 
 def rot(axis, theta):
-    """Rot(ω̂, θ) for a unit axis ω̂ = ``axis`` and an angle θ (eq-rodrigues), in half angles.
+    """Rot(ω̂, θ) for a unit axis ω̂ = ``axis`` and an angle θ, in half angles
+    (eq-rodrigues).
 
-    Rodrigues' formula R = I + sin θ [ω̂] + (1 - cos θ) [ω̂]^2, with sin θ = 2 sin(θ/2) cos(θ/2)
-    and 1 - cos θ = 2 sin^2(θ/2) (eq-half-angle), is R = I + 2c [q] + 2 [q]^2 with
-    q = sin(θ/2) ω̂ and c = cos(θ/2): the rotation of the unit quaternion (c, q)
-    (:func:`rotation_from_quaternion`). No 1 - cos θ is ever formed, so small angles keep every
-    digit, and θ = 0 needs no special case.
+    Rodrigues' formula R = I + sin θ [ω̂] + (1 - cos θ) [ω̂]^2, with
+    sin θ = 2 sin(θ/2) cos(θ/2) and 1 - cos θ = 2 sin^2(θ/2) (eq-half-angle), is
+    R = I + 2c [q] + 2 [q]^2 with q = sin(θ/2) ω̂ and c = cos(θ/2): the rotation of the
+    unit quaternion (c, q) (:func:`rotation_from_quaternion`). No 1 - cos θ is ever
+    formed, so small angles keep every digit, and θ = 0 needs no special case.
 
     >>> [round(r, 12) + 0.0 for r in rot((0.0, 0.0, 1.0), math.pi / 2)]
     [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
@@ -218,10 +219,12 @@ def rotation_from_quaternion(q):
 
 
 def exp3(w):
-    """e^[w] for exponential coordinates w = (x, y, z) = ω̂θ: θ = |w|, ω̂ = w/θ, then Rot(ω̂, θ) (eq-rodrigues).
+    """e^[w] for exponential coordinates w = (x, y, z) = ω̂θ: θ = |w|, ω̂ = w/θ, then
+    Rot(ω̂, θ) (eq-rodrigues).
 
-    At θ = 0 the axis is undefined and e^[0] = I. math.hypot neither overflows nor underflows,
-    and math.sin reduces any finite angle exactly, so every finite w is accurate.
+    At θ = 0 the axis is undefined and e^[0] = I. math.hypot neither overflows nor
+    underflows, and math.sin reduces any finite angle exactly, so every finite w is
+    accurate.
 
     >>> exp3((0.0, 0.0, 0.0)) == IDENTITY
     True
@@ -249,15 +252,17 @@ def axis_angle(w):
 # --- the logarithm: θ by atan2 (eq-log-atan2), the axis from R - R^T or, past π/2, R + R^T ------
 
 def log3(R):
-    """Exponential coordinates ω̂θ of a rotation R, θ in [0, π] (eq-log-theta, eq-log-atan2).
+    """Exponential coordinates ω̂θ of a rotation R, θ in [0, π]
+    (eq-log-theta, eq-log-atan2).
 
     The skew part gives v = vee((R - R^T)/2) = sin θ ω̂ (eq-log-axis) and the trace
-    cos θ = (tr R - 1)/2 (eq-trace), so θ = atan2(|v|, cos θ), accurate at both ends. Up to
-    θ = π/2 the axis is v/|v|. Past it, where |v| = sin θ shrinks to rounding noise, the axis
-    comes from the symmetric part (R + R^T)/2 - cos θ I = (1 - cos θ) ω̂ ω̂^T (eq-log-pi at θ = π):
-    its column j with the largest diagonal entry (1 - cos θ) ω̂_j^2 >= (1 - cos θ)/3 is
-    (1 - cos θ) ω̂_j ω̂, parallel to ω̂ and well conditioned even at θ = π; v gives its sign
-    (at θ = π exactly, where v carries no sign, ω̂π and -ω̂π are both correct).
+    cos θ = (tr R - 1)/2 (eq-trace), so θ = atan2(|v|, cos θ), accurate at both ends.
+    Up to θ = π/2 the axis is v/|v|. Past it, where |v| = sin θ shrinks to rounding
+    noise, the axis comes from the symmetric part
+    (R + R^T)/2 - cos θ I = (1 - cos θ) ω̂ ω̂^T (eq-log-pi at θ = π): its column j with
+    the largest diagonal entry (1 - cos θ) ω̂_j^2 >= (1 - cos θ)/3 is
+    (1 - cos θ) ω̂_j ω̂, parallel to ω̂ and well conditioned even at θ = π; v gives its
+    sign (at θ = π exactly, where v carries no sign, ω̂π and -ω̂π are both correct).
 
     >>> [round(c, 12) + 0.0 for c in log3(rot((0.0, 0.0, 1.0), 2.0))]
     [0.0, 0.0, 2.0]
@@ -270,7 +275,8 @@ def log3(R):
     if cos_theta >= 0:  # θ <= π/2: ω̂ = v/|v| (and w = 0 at θ = 0)
         scale = theta / sin_theta if sin_theta > 0 else 0.0
         return vx * scale, vy * scale, vz * scale
-    d1, d2, d3 = r11 - cos_theta, r22 - cos_theta, r33 - cos_theta  # diagonal of the symmetric part
+    # the diagonal of the symmetric part
+    d1, d2, d3 = r11 - cos_theta, r22 - cos_theta, r33 - cos_theta
     if d1 >= d2 and d1 >= d3:
         column = (d1, (r21 + r12) / 2, (r31 + r13) / 2)
     elif d2 >= d3:

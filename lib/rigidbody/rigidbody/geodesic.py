@@ -42,7 +42,8 @@ def rotation_distance(path, R1, R2):
     >>> from rigidbody import rot
     >>> round(rotation_distance(np.eye(3), rot([0, 0, 1], 2.5)), 12)
     2.5
-    >>> round(rotation_distance(np.eye(3), rot([0, 0, 1], 4.0)), 12)  # the short way round: 2 pi - 4
+    >>> # the short way round: 2 pi - 4
+    >>> round(rotation_distance(np.eye(3), rot([0, 0, 1], 4.0)), 12)
     2.28318530718
     """
     return path.rotation_distance(R1, R2)
@@ -87,7 +88,8 @@ def slerp(path, R1, R2, s):
     >>> import numpy as np
     >>> from rigidbody import rot
     >>> R = slerp(np.eye(3), rot([0, 0, 1], 2.0), 0.25)
-    >>> # 1.5 eps measured in make test-fp's environments, x4 (tests/support/floating.py), so 6 eps:
+    >>> # 1.5 eps measured in make test-fp's environments,
+    >>> # x4 (tests/support/floating.py), so 6 eps:
     >>> bool(np.allclose(R, rot([0, 0, 1], 0.5), rtol=0, atol=6 * np.finfo(float).eps))
     True
     >>> slerp(np.eye(3), rot([0, 0, 1], 2.0), np.linspace(0, 1, 5)).shape

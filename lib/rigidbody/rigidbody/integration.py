@@ -151,7 +151,8 @@ def rk4_step(path, R, omega_start, omega_mid, omega_end, dt, frame="body"):
     Examples
     --------
     >>> w = [0.0, 0.0, 1.0]
-    >>> np.round(rk4_step(np.eye(3), w, w, w, 0.1), 6)  # 1 - 0.1**2/2 + 0.1**4/24 = 0.995004...
+    >>> # 1 - 0.1**2/2 + 0.1**4/24 = 0.995004...
+    >>> np.round(rk4_step(np.eye(3), w, w, w, 0.1), 6)
     array([[ 0.995004, -0.099833,  0.      ],
            [ 0.099833,  0.995004,  0.      ],
            [ 0.      ,  0.      ,  1.      ]])
@@ -211,8 +212,9 @@ def integrate(R0, omega, dt, rule="exp", frame="body", reorthonormalize=None):
 
     Examples
     --------
-    >>> spin = np.tile([0.0, 0.0, np.pi / 2], (4, 1))  # a quarter turn a second about z, 4 samples
-    >>> Rs = integrate(np.eye(3), spin, 0.5)            # 4 steps of 0.5 s: half a turn
+    >>> # a quarter turn a second about z, 4 samples
+    >>> spin = np.tile([0.0, 0.0, np.pi / 2], (4, 1))
+    >>> Rs = integrate(np.eye(3), spin, 0.5)  # 4 steps of 0.5 s: half a turn
     >>> Rs.shape, np.round(Rs[-1], 12) + 0.0
     ((5, 3, 3), array([[-1.,  0.,  0.],
            [ 0., -1.,  0.],
@@ -289,14 +291,15 @@ def orthonormalize(path, M, method="svd"):
 
     Examples
     --------
-    >>> np.round(orthonormalize(np.diag([1.0, 1.02, 0.98])), 12) + 0.0  # stretched along y, squeezed along z
+    >>> M = np.diag([1.0, 1.02, 0.98])  # stretched along y, squeezed along z
+    >>> np.round(orthonormalize(M), 12) + 0.0
     array([[1., 0., 0.],
            [0., 1., 0.],
            [0., 0., 1.]])
     >>> orthonormalize(np.diag([1.0, 1.0, -1.0]))
     Traceback (most recent call last):
     ...
-    ValueError: M has det M = -1 <= 0: a reflection or a singular matrix, not a rotation that drifted; expected det M > 0
+    ValueError: M has det M = -1 <= 0 (a reflection or singular matrix); expected det M > 0
     """
     if method not in METHODS:
         raise ValueError(f"method must be one of {', '.join(map(repr, METHODS))}; got {method!r}")
@@ -378,8 +381,8 @@ def _require_near_rotation(det, frobenius, scale, name):
     if det[index] <= 0:
         with np.errstate(over="ignore"):
             det_M = det[index] * scale[index] ** 3
-        raise ValueError(f"{where} has det M = {det_M:.3g} <= 0: a reflection or a singular matrix, "
-                         "not a rotation that drifted; expected det M > 0")
+        raise ValueError(f"{where} has det M = {det_M:.3g} <= 0 (a reflection or singular matrix); "
+                         "expected det M > 0")
     raise ValueError(f"{where} is nearly singular: its relative volume det M / (|M|_F^2/3)^(3/2) is "
                      f"{volume[index]:.3g} (1 for a rotation); expected at least {MIN_VOLUME:g}")
 

@@ -82,7 +82,8 @@ def right_jacobian(path, phi):
     Examples
     --------
     >>> phi = [0.3, -0.2, 0.5]
-    >>> # equal by construction (the same operations on -phi): 0 measured in make test-fp's environments
+    >>> # equal by construction (the same operations on -phi):
+    >>> # 0 measured in make test-fp's environments
     >>> bool(np.allclose(right_jacobian(phi), left_jacobian(phi).T, rtol=0, atol=1e-15))
     True
     """
@@ -120,8 +121,10 @@ def left_jacobian_inverse(path, phi):
     Examples
     --------
     >>> phi = [0.3, -0.2, 0.5]
-    >>> # 0.45 eps measured in make test-fp's environments; 1e-15 (4.5 eps) is x10 (tests/support/floating.py)
-    >>> bool(np.allclose(left_jacobian_inverse(phi) @ left_jacobian(phi), np.eye(3), rtol=0, atol=1e-15))
+    >>> # 0.45 eps measured in make test-fp's environments;
+    >>> # 1e-15 (4.5 eps) is x10 (tests/support/floating.py)
+    >>> bool(np.allclose(left_jacobian_inverse(phi) @ left_jacobian(phi), np.eye(3),
+    ...                  rtol=0, atol=1e-15))
     True
     >>> bool(np.abs(left_jacobian_inverse([0.0, 0.0, 2 * np.pi - 1e-6])).max() > 1e6)
     True
@@ -153,8 +156,10 @@ def right_jacobian_inverse(path, phi):
     Examples
     --------
     >>> phi = [0.3, -0.2, 0.5]
-    >>> # 0.5 eps measured in make test-fp's environments; 1e-15 (4.5 eps) is x9 (tests/support/floating.py)
-    >>> bool(np.allclose(right_jacobian_inverse(phi) @ right_jacobian(phi), np.eye(3), rtol=0, atol=1e-15))
+    >>> # 0.5 eps measured in make test-fp's environments;
+    >>> # 1e-15 (4.5 eps) is x9 (tests/support/floating.py)
+    >>> bool(np.allclose(right_jacobian_inverse(phi) @ right_jacobian(phi), np.eye(3),
+    ...                  rtol=0, atol=1e-15))
     True
     """
     return _finite_inverse(path, path.right_jacobian_inverse(phi), phi)

@@ -87,7 +87,8 @@ def rotation_from_quaternion(path, q, tol=UNIT_TOLERANCE):
     Examples
     --------
     >>> import numpy as np
-    >>> np.round(rotation_from_quaternion([np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]), 12) + 0.0
+    >>> q = [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)]
+    >>> np.round(rotation_from_quaternion(q), 12) + 0.0
     array([[ 0., -1.,  0.],
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
