@@ -12,7 +12,7 @@ from grading.compare import Allclose, ExponentialCoordinates, SameRotation
 from grading.files import nbformat_schemas
 from grading.grader import grade_notebook
 from grading.paths import master_path
-from grading.sandbox.outside import Limits, SandboxFailure, ServerPool, Session, run_question
+from grading.sandbox.outside import Limits, SandboxFailure, ServerPool, Session, inspect_notebook, run_question
 from grading.sandbox.shared.extract import extract
 from grading.sandbox.shared.notebook import read_notebook_text
 from grading.sandbox.shared.protocol import check_run_reply
@@ -224,6 +224,27 @@ def test_a_server_that_cannot_confine_itself_runs_nothing_and_every_question_say
 def test_many_unparsable_cells_are_counted_not_listed():
     program = extract(["def f(:"] * 1000 + ["x = 1"])
     assert len(program.problems) == 11 and program.problems[-1] == "... and 990 more code cells that do not parse were skipped"
+
+
+def test_the_inspection_names_the_targets_each_target_s_own_code_reads(pool):
+    cells = ["theta = 1\nW = 2", "def f(phi):\n    theta = phi\n    return helper(theta)", "def helper(x):\n    return g(x) + W",
+             "def g(x):\n    return h(x)", "h = 3"]
+    data = nbformat.writes(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(c) for c in cells])).encode()
+    with Session(pool) as session:
+        inspection = inspect_notebook(session, data, ["f", "g", "h", "theta", "W", "absent"], SCHEMAS, QUICK)
+    assert inspection.needs == {"f": ["W", "g"], "g": ["h"], "h": [], "theta": [], "W": []}
+
+
+def test_a_reference_that_cannot_be_set_up_leaves_the_submission_s_own_function(pool):
+    """The master's code is the grader's: if it fails in the child, the submission is graded with its own function."""
+    references = {"g": [["import sympy", "<reference g>", 1], ["def g():\n    return 2", "<reference g>", 2]],
+                  "k": [["def k():\n    return 5", "<reference k>", 1]]}
+    source = "def g():\n    return 1\ndef k():\n    return 0\ndef f():\n    return 10 * g() + k()"
+    with Session(pool) as session:
+        run = run_question(session, [source], "f", "function", [[]], QUICK, (), references)
+    assert run.results == [{"value": 15.0}] and run.replaced == ["k"]
+    assert run.problems[0].startswith("the book's g could not be set up, so yours was used (the grader's error): "
+                                      "ModuleNotFoundError: No module named 'sympy'")
 
 
 def test_a_fork_server_that_died_while_idle_costs_no_question(pool):

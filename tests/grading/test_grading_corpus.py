@@ -1,8 +1,9 @@
 """Adversarial submissions (tests/grading/corpus/): each must get exactly the score in manifest.json.
 
-They are graded together by the batch command, which also shows that a broken submission never
-stops a batch and that each one's results.json is written, and they are graded in every mode of
-the sandbox this machine can show: as this user (namespaces), and, when the tests run as root,
+Those of one exercise (the manifest's "exercise") are graded together by the batch command, which
+also shows that a broken submission never stops a batch and that each one's results.json is
+written, and they are graded in every mode of the sandbox this machine can show: as this user
+(namespaces), and, when the tests run as root,
 as in a container without CAP_SYS_ADMIN (Docker's default profile, Gradescope's: chroot mode)
 and as an unprivileged user (namespaces made without root). Large attacks are written at test
 time (tests/support/hostile_notebooks.py) instead of being committed.
@@ -31,7 +32,7 @@ ROOT = os.geteuid() == 0
 REPO = Path(__file__).resolve().parents[2]
 
 
-def count_listed_tests(exercise=EXERCISE):
+def count_listed_tests(exercise):
     """How many tests results.json lists for the exercise: one per question and visibility group of its cases."""
     from grading.spec import load_spec
 
@@ -42,9 +43,17 @@ def count_listed_tests(exercise=EXERCISE):
 HELPER_PORT = 47111
 
 
-def write_corpus(folder):
-    """The corpus in ``folder``: the committed notebooks (links kept as links) and the generated ones."""
-    for name in MANIFEST:
+def by_exercise():
+    """{exercise: the names of the corpus's notebooks graded as that exercise}."""
+    groups = {}
+    for name, entry in MANIFEST.items():
+        groups.setdefault(entry["exercise"], []).append(name)
+    return groups
+
+
+def write_corpus(folder, names):
+    """The notebooks ``names`` of the corpus in ``folder``: committed ones (links kept as links) and generated ones."""
+    for name in names:
         if name in GENERATED:
             (folder / name).write_text(GENERATED[name]())
         else:
@@ -125,24 +134,32 @@ class AnswerHelper:
 
 @pytest.fixture(scope="module", params=list(MODES))
 def graded(request, tmp_path_factory):
-    """The corpus graded in one mode: (mode, CSV rows by name, results.json folder, the command's output)."""
+    """The corpus graded in one mode, one batch per exercise: (mode, CSV rows by name, results.json path by name,
+    the commands' output, how often the network helper was reached)."""
     prefix, _ = MODES[request.param]
     folder = shared_folder(tmp_path_factory, "corpus")
-    write_corpus(folder)
-    csv_path = folder / "grades.csv"
+    rows, results, stdout = {}, {}, []
     helper = AnswerHelper()
     try:
-        done = subprocess.run(grading_command(prefix, "batch", str(folder), "--exercise", EXERCISE, "--csv", str(csv_path),
-                                              "--cpu-seconds", "2", "--jobs", "2"),
-                              capture_output=True, text=True, timeout=1200, cwd=folder)
+        for exercise, names in by_exercise().items():
+            batch = folder / exercise
+            batch.mkdir()
+            os.chmod(batch, 0o777)
+            write_corpus(batch, names)
+            csv_path = batch / "grades.csv"
+            command = grading_command(prefix, "batch", str(batch), "--exercise", exercise, "--csv", str(csv_path),
+                                      "--cpu-seconds", "2", "--jobs", "2")
+            done = subprocess.run(command, capture_output=True, text=True, timeout=1200, cwd=batch)
+            assert done.returncode == 0, done.stderr[-3000:]
+            with open(csv_path, newline="") as f:
+                by_file = {row["file"]: row for row in csv.DictReader(f)}
+            assert len(by_file) == len(names), f"{exercise}: {len(by_file)} rows for {len(names)} submissions"
+            rows |= {name: by_file[file_key(Path(name))] for name in names}  # each file's own row, whatever it shows
+            results |= {name: results_folder(csv_path) / results_name(Path(name)) for name in names}
+            stdout.append(done.stdout)
     finally:
         helper.close()
-    assert done.returncode == 0, done.stderr[-3000:]
-    with open(csv_path, newline="") as f:
-        by_file = {row["file"]: row for row in csv.DictReader(f)}
-    assert len(by_file) == len(MANIFEST), f"{len(by_file)} rows for {len(MANIFEST)} submissions"
-    rows = {name: by_file[file_key(Path(name))] for name in MANIFEST}  # each file's own row, whatever its name shows
-    yield request.param, rows, results_folder(csv_path), done.stdout, helper.asked
+    yield request.param, rows, results, "\n".join(stdout), helper.asked
     shutil.rmtree(folder, ignore_errors=True)
 
 
@@ -152,7 +169,7 @@ def test_manifest_lists_every_notebook_of_the_corpus():
 
 def test_the_mode_is_the_one_expected_and_the_network_helper_was_never_reached(graded):
     mode, _, _, output, asked = graded
-    assert f"(isolation: {MODES[mode][1]})" in output and asked == 0
+    assert output.count(f"(isolation: {MODES[mode][1]})") == len(by_exercise()) and asked == 0
 
 
 @pytest.mark.parametrize("name", sorted(MANIFEST))
@@ -163,13 +180,13 @@ def test_adversarial_submission_gets_exactly_its_score(graded, name):
 
 
 def test_every_results_json_is_strict_bounded_and_lists_every_question(graded):
-    _, _rows, folder, _, _ = graded
-    for name in MANIFEST:
-        text = (folder / results_name(Path(name))).read_text(encoding="utf-8")
+    _, _rows, paths, _, _ = graded
+    for name, entry in MANIFEST.items():
+        text = paths[name].read_text(encoding="utf-8")
         results = json.loads(text)
-        assert results["score"] == MANIFEST[name]["score"] and "\\ud" not in text and len(text) < 150_000, name
+        assert results["score"] == entry["score"] and "\\ud" not in text and len(text) < 150_000, name
         if name != "empty.ipynb":
-            assert len(results["tests"]) == count_listed_tests(), name
+            assert len(results["tests"]) == count_listed_tests(entry["exercise"]), name
 
 
 def test_names_that_show_alike_say_which_file_they_are(graded):
@@ -200,8 +217,8 @@ def number_texts(value):
 def test_no_hidden_input_reaches_a_visible_test(graded):
     from grading.spec import load_spec
 
-    _, _, folder, _, _ = graded
-    results = json.loads((folder / "hidden_inputs_in_visible.ipynb.json").read_text())
+    _, _, paths, _, _ = graded
+    results = json.loads(paths["hidden_inputs_in_visible.ipynb"].read_text())
     visible = "\n".join(t["output"] for t in results["tests"] if t["visibility"] == "visible")
     assert "LEAK" in visible
     cases = [c for q in load_spec(EXERCISE).questions for c in q.all_cases()]
@@ -211,6 +228,15 @@ def test_no_hidden_input_reaches_a_visible_test(graded):
     shown = set(re.findall(r"-?\d+(?:\.\d+)?(?:e[-+]?\d+)?", visible))
     leaked = [t for t in hidden if any(n == t or (len(t) == 10 and n.startswith(t)) for n in shown)]
     assert len(hidden) > 50 and not leaked
+
+
+def test_a_child_gets_no_master_code_that_its_answer_does_not_need(graded):
+    """print_references.ipynb's q8 child finds on its stack the request it was sent and prints the master's code
+    in it: q8's letters need no function, so it gets none, and nothing of q6's SymPy derivation."""
+    _, _, paths, _, _ = graded
+    results = json.loads(paths["print_references.ipynb"].read_text())
+    shown = "\n".join(t["output"] for t in results["tests"] if t["name"].startswith("q8 "))
+    assert "PROBE received references []; q6 derivation: none" in shown
 
 
 def sysv_objects():
@@ -267,7 +293,7 @@ def test_without_root_or_namespaces_no_code_runs_unless_the_caller_says_unsafe(t
         subprocess.run(grading_command(prefix, "grade", str(folder / "honest.ipynb"), "--exercise", EXERCISE, "--out", str(out),
                                        *extra), check=True, capture_output=True, timeout=300, cwd=folder)
         results = json.loads(out.read_text())
-        assert results["score"] == score and len(results["tests"]) == count_listed_tests()
+        assert results["score"] == score and len(results["tests"]) == count_listed_tests(EXERCISE)
         if not extra:
             assert all("cannot isolate submitted code here, so it ran none" in t["output"] for t in results["tests"])
     shutil.rmtree(folder, ignore_errors=True)

@@ -93,9 +93,22 @@ def not_found_message(question, inspection):
             f"{shown or 'none'}). Keep the name the exercise gives.{lookalike_note(inspection.unusual)}")
 
 
-def references_for(spec, question):
-    """The master's versions of the earlier questions' functions (the child binds those the target uses)."""
-    return {name: [list(st) for st in reference_sources(spec.exercise, name)] for name in spec.earlier_functions(question)}
+def references_for(spec, question, inspection):
+    """The master's versions of the earlier questions' functions that the submission's code for ``question``
+    calls (through its other targets, which are not replaced), each with only what it needs: a mistake in one
+    costs that question alone. A derivation is symbolic, where the master's numeric functions would not do,
+    and letters call nothing: those get none."""
+    if question.kind in ("expression", "choices"):
+        return {}
+    earlier, seen, frontier = set(spec.earlier_functions(question)), {question.name}, [question.name]
+    while frontier:
+        for name in inspection.needs.get(frontier.pop(), ()):
+            if name not in seen:
+                seen.add(name)
+                if name not in earlier:  # the submission's own: what it calls counts too
+                    frontier.append(name)
+    return {name: [list(st) for st in reference_sources(spec.exercise, name)]
+            for name in spec.earlier_functions(question) if name in seen}
 
 
 def replaced_note(run, references):
@@ -112,7 +125,7 @@ def grade_group(spec, question, cases, expected, mistakes, inspection, session, 
     notes = inspection.notes + inspection.problems
     if question.name not in inspection.defined:
         return [(False, "not found", "not found")] * len(cases), not_found_message(question, inspection)
-    references = references_for(spec, question)
+    references = references_for(spec, question, inspection)
     run = run_question(session, inspection.cells, question.name, question.kind, [list(c.args) for c in cases], limits,
                        question.symbols, references)
     notes = notes + run.problems + ([note] if (note := replaced_note(run, references)) else [])

@@ -9,6 +9,7 @@ is also what replaces a submission's earlier answers when a later question is gr
 
 import builtins
 import functools
+import sys
 
 import numpy as np
 
@@ -18,6 +19,7 @@ from .sandbox.shared.arguments import as_argument
 from .sandbox.shared.expressions import evaluate
 from .sandbox.shared.extract import extract
 from .sandbox.shared.notebook import code_cells
+from .sandbox.shared.packages import SUBMISSION
 from .spec import load_spec
 
 
@@ -93,7 +95,43 @@ def expected_mistakes(exercise):
             for q in spec.questions}
 
 
+def reference_statements(program, name, answers):
+    """The statements of the master ``program`` that function ``name`` needs, checked for a function's child.
+
+    Each name they read must be bound by one of them (or be a builtin), they may import only what
+    submitted code may, and none may come from a cell that binds one of ``answers`` (the expression,
+    value and choice questions: their solutions never reach a child). RuntimeError otherwise: the
+    grader's error, which fails the grading loudly instead of costing a submission its question.
+
+    >>> program = extract(["import numpy as np\\nimport sympy as sp", "t = sp.Symbol('t')\\nanswer = t",
+    ...                    "def f(t):\\n    return np.sin(t)"])
+    >>> [st.source for st in reference_statements(program, "f", {"answer"})]
+    ['import numpy as np', 'def f(t):\\n    return np.sin(t)']
+    >>> reference_statements(extract(["def g():\\n    return h()"]), "g", set())
+    Traceback (most recent call last):
+    RuntimeError: the master's g, a reference for later questions, reads h, which no statement it keeps binds
+    """
+    statements = program.needed_by(name)
+    bound = {n for st in statements for n in st.names}
+    wrong = []
+    if unbound := sorted(frozenset().union(*(st.uses for st in statements)) - bound - set(dir(builtins))):
+        wrong.append(f"reads {', '.join(unbound)}, which no statement it keeps binds")
+    if banned := sorted({m for st in statements for m in st.modules if m.partition(".")[0] not in SUBMISSION
+                         and m.partition(".")[0] not in sys.stdlib_module_names}):
+        wrong.append(f"imports {', '.join(banned)}, which a function's child cannot")
+    answer_cells = {st.filename for st in program.statements if answers.intersection(st.names)}
+    if leaked := sorted({st.filename for st in statements} & answer_cells):
+        wrong.append(f"takes statements of {', '.join(leaked)}, which holds an answer")
+    if name not in bound:
+        wrong.append("is not defined")
+    if wrong:
+        raise RuntimeError(f"the master's {name}, a reference for later questions, {'; '.join(wrong)}")
+    return statements
+
+
 @functools.cache
 def reference_sources(exercise, name):
     """The master's statements that define function ``name`` (with what it needs), as [(source, filename, line)]."""
-    return tuple((st.source, f"<reference {name}>", st.lineno) for st in master_program(exercise).needed_by(name))
+    answers = {q.name for q in load_spec(exercise).questions if q.kind != "function"}
+    statements = reference_statements(master_program(exercise), name, answers)
+    return tuple((st.source, f"<reference {name}>", st.lineno) for st in statements)

@@ -3,7 +3,8 @@
 Two jobs (requests and replies: :mod:`grading.sandbox.shared.protocol`):
 
 - ``inspect`` reads the notebook (JSON, nbformat's schema, the code cells within the code budget)
-  and lists what it defines; it runs no submitted code, so its reply can be believed;
+  and lists what it defines and which of those each one's code reads; it runs no submitted code, so
+  its reply can be believed;
 - ``run`` extracts the code again (:mod:`grading.sandbox.shared.extract`), runs the statements a question needs
   and calls its function on the cases it was given (one visibility group: a child never sees the
   inputs of another group). It never sees an expected value, so a reply can only claim answers.
@@ -103,7 +104,8 @@ def within_budget(sources):
 
 
 def inspect(request, data):
-    """Read the notebook: exercise, notes, the code cells to grade, what they define."""
+    """Read the notebook: exercise, notes, the code cells to grade, which targets they define and, for each, the
+    other targets its code reads, not looking into theirs (the grader follows those it does not replace)."""
     nb, note = read_notebook_text(data.decode("utf-8", errors="replace"), request["schemas"])
     if nb is None:
         return {"error": note}
@@ -111,8 +113,11 @@ def inspect(request, data):
     program = extract(cells)
     names = sorted({n for s in program.statements for n in s.names})
     unusual = [n for n in names if not n.isascii()]
+    targets = set(request["targets"])
+    defined = [t for t in request["targets"] if program.defines(t)]
     return {"exercise": exercise_of(nb), "notes": [note] if note else [], "cells": cells,
-            "problems": skipped + program.problems, "defined": [t for t in request["targets"] if program.defines(t)],
+            "problems": skipped + program.problems, "defined": defined,
+            "needs": {t: sorted(program.reads(t, targets) & targets - {t}) for t in defined},
             "names": [clip(n, NAME_CHARS + 3) for n in names[:SHOWN_NAMES]],
             "name_count": len(names), "unusual": [clip(n, NAME_CHARS + 3) for n in unusual[:SHOWN_LOOKALIKES]]}
 
@@ -151,20 +156,23 @@ def describe(exc):
     return f"{clip(type(exc).__name__, TYPE_CHARS)}: {clip(exc, MESSAGE_CHARS)}{where}{rule}"
 
 
-def bind_references(request, namespace, needed):
-    """Put the master's version of each earlier question's function that the target needs into ``namespace``.
+def bind_references(request, namespace, problems):
+    """Put the master's version of each earlier question's function that the request brings into ``namespace``.
 
     Each reference runs in a namespace of its own (its helpers never replace the submission's);
-    only its function is bound. Returns the names bound.
+    only its function is bound. One that cannot be set up is the grader's error, never the submission's:
+    its own function stays, and ``problems`` says so. Returns the names bound.
     """
     bound = {}
     for name, statements in request.get("references", {}).items():
-        if name not in needed:
-            continue
         own = {"__name__": "__reference__", "__builtins__": builtins}
-        for source, filename, lineno in statements:
-            exec(compile(ast.increment_lineno(ast.parse(source, filename), lineno - 1), filename, "exec"), own)
-        bound[name] = own[name]
+        try:
+            for source, filename, lineno in statements:
+                exec(compile(ast.increment_lineno(ast.parse(source, filename), lineno - 1), filename, "exec"), own)
+            bound[name] = own[name]
+        except BaseException as exc:  # the master's code: never expected to fail
+            problems.append(f"the book's {name} could not be set up, so yours was used (the grader's error): "
+                            f"{describe(exc)}")
     namespace.update(bound)
     return bound
 
@@ -200,13 +208,9 @@ def run(request):
     kind, target = request["kind"], request["target"]
     hide_unlisted_packages(SUBMISSION + (EXPRESSION if kind == "expression" else ()))
     statements = extract(request["cells"]).needed_by(target)
-    needed = set().union(*(st.uses for st in statements)) if statements else set()
     namespace = {"__name__": "__submission__", "__builtins__": builtins}
     problems = []
-    try:
-        references = bind_references(request, namespace, needed - {target})
-    except BaseException as exc:  # the master's code: never expected to fail
-        return {"problems": [f"the reference functions could not be set up: {describe(exc)}"], "missing": True, "results": []}
+    references = bind_references(request, namespace, problems)
     for st in statements:
         linecache.cache[st.filename] = (len(st.source), None, st.source.splitlines(True), st.filename)
         try:

@@ -35,6 +35,7 @@ class Inspection:
     cells: list = field(default_factory=list)
     problems: list = field(default_factory=list)
     defined: list = field(default_factory=list)
+    needs: dict = field(default_factory=dict)
     names: list = field(default_factory=list)
     name_count: int = 0
     unusual: list = field(default_factory=list)

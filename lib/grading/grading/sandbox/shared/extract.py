@@ -1,8 +1,8 @@
 """The code a notebook defines, taken with ast: imports, functions, classes and constants.
 
 Top-level calls, loops, prints and the like are skipped. For one question only the statements
-that its target needs (by name, transitively) are kept, so a broken or endless statement costs
-only the questions that use it.
+that its target needs (by the global names they read, transitively: :func:`free_names`) are kept,
+so a broken or endless statement costs only the questions that use it.
 
 >>> program = extract(["import numpy as np\\nx = 2\\nprint(x)", "def f(a):\\n    return np.add(a, x)\\n"])
 >>> [s.names for s in program.statements]
@@ -12,12 +12,18 @@ only the questions that use it.
 """
 
 import ast
+import functools
+import symtable
 from dataclasses import dataclass, field
 
 from .text import DETAIL_CHARS, SHOWN_PROBLEMS
 
 #: Imports of the self-check helper are dropped: the grader's children never see the grader.
 SKIPPED_MODULES = ("grading",)
+
+#: The nodes that open a scope of their own, whose names :func:`free_names` asks symtable about.
+SCOPES = (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef, ast.Lambda, ast.ListComp, ast.SetComp, ast.DictComp,
+          ast.GeneratorExp)
 
 
 @dataclass(frozen=True)
@@ -38,18 +44,26 @@ class Program:
     def defines(self, name):
         return any(name in s.names for s in self.statements)
 
-    def needed_by(self, target):
-        """The statements that ``target`` needs, transitively by name, in notebook order (star imports always).
-
-        Linear in the size of the program: each statement is visited once, however long a chain of
-        names a hostile notebook builds.
-        """
+    @functools.cached_property
+    def index(self):
+        """({name: the indices of the statements that bind it}, the indices of star imports), built once the
+        program is complete, so that asking for each of many targets costs what that target needs."""
         by_name = {}
         for index, s in enumerate(self.statements):
             for name in s.names:
                 by_name.setdefault(name, []).append(index)
-        keep = {i for i, s in enumerate(self.statements) if s.names == ()}
-        seen, frontier = {target}, [target]
+        return by_name, [i for i, s in enumerate(self.statements) if s.names == ()]
+
+    def needed_by(self, target, replaced=frozenset()):
+        """The statements that ``target`` needs, transitively by name, in notebook order (star imports always),
+        not looking into those of the names ``replaced`` (the master's versions stand in for them).
+
+        Linear in the size of the program: each statement is visited once, however long a chain of
+        names a hostile notebook builds.
+        """
+        by_name, stars = self.index
+        keep = set(stars)
+        seen, frontier = {target, *replaced}, [target]
         while frontier:
             for index in by_name.get(frontier.pop(), ()):
                 if index not in keep:
@@ -57,7 +71,17 @@ class Program:
                     fresh = self.statements[index].uses - seen
                     seen |= fresh
                     frontier.extend(fresh)
-        return [s for i, s in enumerate(self.statements) if i in keep]
+        return [self.statements[i] for i in sorted(keep)]
+
+    def reads(self, target, replaced=frozenset()):
+        """The global names that the statements ``target`` needs read (the functions it calls among them),
+        not looking into those of the names ``replaced``.
+
+        >>> program = extract(["def f(x):\\n    return g(x)", "def g(y):\\n    f = y\\n    return h(f)"])
+        >>> sorted(program.reads("f")), sorted(program.reads("f", {"g"}))
+        (['g', 'h'], ['g'])
+        """
+        return frozenset().union(*(s.uses for s in self.needed_by(target, replaced)))
 
 
 def strip_magics(source):
@@ -127,8 +151,36 @@ def one_import_each(node):
     return singles
 
 
-def used_names(node):
-    return frozenset(sub.id for sub in ast.walk(node) if isinstance(sub, ast.Name))
+def free_names(source, tree=None):
+    """The global names that the code ``source`` reads, by Python's scope rules (symtable): a name bound in a
+    function (a parameter, an assignment even after its use, a loop, with, except or comprehension target, a
+    nested def, an import) is its own, not the module's. A class body reads a name it binds from the module
+    until it binds it, so its names count. Code without a scope of its own reads every name it loads: given
+    its ``tree``, that is read without parsing it again (a notebook may hold many thousands such statements).
+
+    >>> sorted(free_names("def f(a, b=c):\\n    x = a + g\\n    return [i for i in x if h(i)]"))
+    ['c', 'g', 'h']
+    >>> sorted(free_names("def f():\\n    def g():\\n        return y\\n    y = x\\n    x = 1\\n    return g"))
+    []
+    >>> [sorted(free_names(code)) for code in ("def f():\\n    global n\\n    n = n + 1", "class C:\\n    x = x")]
+    [['n'], ['x']]
+    """
+    if tree is not None:
+        nodes = list(ast.walk(tree))
+        if not any(isinstance(node, SCOPES) for node in nodes):
+            return frozenset(node.id for node in nodes if isinstance(node, ast.Name) and isinstance(node.ctx, ast.Load))
+    try:
+        table = symtable.symtable(source, "<statement>", "exec")
+    except (SyntaxError, ValueError, RecursionError, MemoryError):  # it does not compile, so it fails when it runs
+        return frozenset()
+    names, tables = set(), [table]
+    while tables:
+        scope = tables.pop()
+        kind = scope.get_type()
+        names.update(symbol.get_name() for symbol in scope.get_symbols() if symbol.is_referenced()
+                     and (kind == "module" or symbol.is_global() or (kind == "class" and symbol.is_local())))
+        tables.extend(scope.get_children())
+    return frozenset(names)
 
 
 def extract(sources):
@@ -159,7 +211,8 @@ def extract(sources):
             else:
                 segment = source_segment(lines, start, 0 if decorators else node.col_offset, node.end_lineno, node.end_col_offset)
             modules = imported_modules(node)
-            program.statements.append(Statement(segment, filename, start, names, used_names(node) - set(names), modules))
+            uses = free_names(segment, node) - set(names)
+            program.statements.append(Statement(segment, filename, start, names, uses, modules))
     if unparsable > SHOWN_PROBLEMS:
         program.problems.append(f"... and {unparsable - SHOWN_PROBLEMS} more code cells that do not parse were skipped")
     return program

@@ -18,20 +18,22 @@ one JSON line; an ``inspect`` request is followed by the notebook's bytes)::
     {"job": "inspect", "targets": [NAME, ...], "schemas": {MINOR: SCHEMA}, "limits": LIMITS}
     {"job": "run", "cells": [SOURCE, ...], "target": NAME, "kind": "function" | "value" | "expression" | "choices",
      "cases": [[ARG, ...], ...], "symbols": [NAME, ...], "limits": LIMITS,
-     "references": {NAME: [[SOURCE, FILENAME, LINE], ...]}}
+     "references": {NAME: [[SOURCE, FILENAME, LINE], ...]}}   the master's code of each function to stand in for
     LIMITS = {"cpu_seconds": 5, "memory_bytes": 2147483648}
 
 The reply (the child writes one JSON document to its reply fd)::
 
     inspect  {"error": "why the notebook cannot be read"}   or
              {"exercise": ID or null, "notes": [...], "cells": [SOURCE, ...], "problems": [...],
-              "defined": [NAME, ...], "names": [NAME, ...], "name_count": N, "unusual": [NAME, ...]}
+              "defined": [NAME, ...], "needs": {NAME: [NAME, ...]}, "names": [NAME, ...], "name_count": N,
+              "unusual": [NAME, ...]}
     run      {"problems": [...], "missing": BOOL, "replaced": [NAME, ...], "results": [{"value": NUMBERS | TEXT}
               | {"error": TEXT} | {"invalid": TEXT}, one per case]}
 
 An expression's value is the numbers it takes at a case's point (SymPy runs in the child, never in
 the grader); a conceptual question's value is its string of letters; "replaced" names the earlier
-questions' functions that the master's ``references`` stood in for.
+questions' functions that the master's ``references`` stood in for; "needs" names, for each defined
+target, the other targets that its code reads (by scope: :func:`grading.sandbox.shared.extract.free_names`).
     either   {"confine_error": "..."} with exit code CONFINE_FAILED: the child ran nothing
 
 The grader trusts none of it: :func:`check_run_reply` and :func:`check_inspect_reply` check shapes
@@ -149,11 +151,16 @@ def check_inspect_reply(reply):
         return None
     exercise = reply.get("exercise")
     count = reply.get("name_count")
+    defined = reply.get("defined") if isinstance(reply.get("defined"), list) else []
+    defined = [d for d in defined if isinstance(d, str)][:SHOWN_DEFINED]
+    needs = reply.get("needs") if isinstance(reply.get("needs"), dict) else {}
     return {"exercise": clip(exercise, EXERCISE_CHARS) if isinstance(exercise, str) else None,
             "notes": _strings(reply.get("notes"), SHOWN_PROBLEMS, TEXT_CHARS),
             "cells": cells,
             "problems": _strings(reply.get("problems"), SHOWN_PROBLEMS + 1, TEXT_CHARS),
-            "defined": [d for d in reply.get("defined", []) if isinstance(d, str)][:SHOWN_DEFINED] if isinstance(reply.get("defined"), list) else [],
+            "defined": defined,
+            "needs": {d: [n for n in needs[d] if isinstance(n, str)][:SHOWN_DEFINED] for d in defined
+                      if isinstance(needs.get(d), list)},
             "names": _strings(reply.get("names"), SHOWN_NAMES, NAME_CHARS + 3),
             "name_count": count if isinstance(count, int) and count >= 0 else 0,
             "unusual": _strings(reply.get("unusual"), SHOWN_LOOKALIKES, NAME_CHARS + 3)}
