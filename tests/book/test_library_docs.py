@@ -130,6 +130,19 @@ def test_each_documented_example_fits_the_pdf_width(name):
     assert not wide, f"{name}: Examples lines over {PDF_CODE_WIDTH} characters:\n" + "\n".join(wide)
 
 
+#: what ``automodule:: rigidbody.plot`` with ``:members:`` shows: its public functions and classes
+PLOT_MEMBERS = sorted(name for name, member in vars(plot).items() if not name.startswith("_")
+                      and (inspect.isfunction(member) or inspect.isclass(member)) and member.__module__ == plot.__name__)
+
+
+@pytest.mark.parametrize("name", PLOT_MEMBERS)
+def test_each_figure_helper_example_fits_the_pdf_width(name):
+    """rigidbody.plot is on the page by automodule, its doctests in the docstrings' text."""
+    lines = inspect.getdoc(getattr(plot, name)).splitlines()
+    wide = too_wide([line for line in lines if line.startswith((">>>", "..."))])
+    assert not wide, f"plot.{name}: doctest lines over {PDF_CODE_WIDTH} characters:\n" + "\n".join(wide)
+
+
 @pytest.mark.parametrize(("path", "name"), PYOBJECTS)
 def test_each_included_source_fits_the_pdf_width(path, name):
     """Every line of the source library.md shows with literalinclude :pyobject: (docstring

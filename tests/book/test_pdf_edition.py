@@ -25,7 +25,12 @@ BOX = re.compile(r"\b(Axiom|Theorem|Lemma|Algorithm|Definition|Remark|Conjecture
                  r"|Property|Observation|Proposition|Assumption|Notation|Exercise) (\d+(?:\.\d+)*)\b")
 
 
-FORMULA = "\N{HORIZONTAL ELLIPSIS}"  # a formula in a title: pdftotext gives its symbols in any order
+FORMULA = "\N{HORIZONTAL ELLIPSIS}"
+# What a check cell holds: a call of a check function, or what one prints (booktie.checks)
+CHECK_CODE = re.compile(r"\b(tie|untied|check_equation|check_numeric|check_property)\(|holds (symbolically|numerically)"
+                        r"|is tied to its check|not tied to its TeX")
+# What LaTeX prints where it wraps a code line too long for the page (Sphinx's \sphinxVerbatim)
+WRAPPED = "\N{RIGHTWARDS ARROW WITH HOOK}"  # a formula in a title: pdftotext gives its symbols in any order
 
 
 def words_of(text):
@@ -39,7 +44,9 @@ class HtmlPage:
         self.document = document
         soup = bs4.BeautifulSoup((HTML / f"{document}.html").read_text(encoding="utf-8"), "html.parser")
         self.article = soup.select_one("article.bd-article")
-        for hidden in self.article.select("script, style"):
+        # the PDF leaves the check cells out (booktie.sphinx): their words are not the PDF's to print
+        self.checks = len(self.article.select("div.cell.tag_check"))
+        for hidden in self.article.select("script, style, div.cell.tag_check"):
             hidden.decompose()
 
     @staticmethod
@@ -102,6 +109,11 @@ class HtmlPage:
             if match:
                 found[box["id"]] = match.group(0)
         return found
+
+    @cached_property
+    def marks(self):
+        """The words of each labelled display's mark (booktie.sphinx), in order."""
+        return [" ".join(mark.get_text().split()) for mark in self.article.select(".booktie-mark")]
 
     @cached_property
     def animations(self):
@@ -256,6 +268,26 @@ def test_nothing_unresolved_or_left_as_a_python_repr(pdf, text):
                           r"|Missing character: [^\n]*|multiply defined", log)
     assert problems == [], "LaTeX log of the PDF"
     assert r"\label{None:" not in pdf.with_suffix(".tex").read_text(encoding="utf-8")
+
+
+def test_the_checks_are_left_out_and_the_marks_kept(html, text, pages):
+    assert sum(page.checks for page in html), "the HTML edition has no check cell to leave out"
+    found = CHECK_CODE.search(text)
+    assert found is None, f"the PDF prints a check: {text[max(found.start() - 80, 0):found.end() + 80]!r}"
+    marks = [mark for page in html for mark in page.marks]
+    assert marks, "the HTML edition marks no display"
+    # a line of its own, but for the end-of-proof box (sphinx-proof's □) of a display that ends a proof
+    lines = [" ".join(line.split()).removesuffix(" \N{WHITE SQUARE}") for page in pages for line in page.splitlines()]
+    missing = [mark for mark in set(marks) if lines.count(mark) < marks.count(mark)]
+    assert missing == [], "marks of the HTML edition that the PDF prints fewer times, each on a line of its own"
+    where = "The checks are in the HTML edition and the notebooks."
+    assert text.count(where) == 1, f"the PDF's front matter must say once where the checks are: {where!r}"
+
+
+def test_no_code_line_is_wrapped(pages):
+    wrapped = [(number, line.strip()) for number, page in enumerate(pages, 1) for line in page.splitlines()
+               if WRAPPED in line]
+    assert wrapped == [], f"{len(wrapped)} code lines wrapped, e.g. {wrapped[:3]}"
 
 
 def test_every_page_renders(pdf, page_count, tmp_path):

@@ -72,7 +72,7 @@ def test_the_ledger_lists_every_label_with_the_mark_its_records_give():
     figures = json.loads(MUTATION_FIGURES.read_text(encoding="utf-8"))
     assert f"its ties catch {figures['caught']} of {figures['mutants']}" in text
     equations, records = book()
-    expected = {eq.label: mark_of(records[eq.label]) for eq in equations if eq.label}
+    expected = {eq.label.lower(): mark_of(records[eq.label]) for eq in equations if eq.label}  # ids are lower case
     rows = {}
     for row in page.select("table.booktie-ledger tbody tr"):
         number, _, how = row.find_all("td")

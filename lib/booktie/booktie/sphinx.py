@@ -100,7 +100,7 @@ def rewrite_book_wide_pages(app, env, added, changed, removed):
 
 
 def _marks(env):
-    """{docname: [(label, Mark or None)]}: every labelled display of each page, in order."""
+    """{docname: [(label, node id, Mark or None)]}: every labelled display of each page, in order."""
     if not hasattr(env, "booktie_marks"):
         env.booktie_marks = {}
     return env.booktie_marks
@@ -137,10 +137,10 @@ def check_ties(app, doctree):
         if not found:
             logger.warning(f"{label}: no check ties this display equation or declares it untied "
                            "(booktie.checks.tie, or untied='reason' in a check)", location=node, type="ties")
-            marks.append((label, None))
+            marks.append((label, node["ids"][0], None))
             continue
         mark = mark_of(found)
-        marks.append((label, mark))
+        marks.append((label, node["ids"][0], mark))
         cell = cells.get(cell_of[label])
         target = f"check-{cell['booktie_labels'][0]}" if cell is not None else None
         node.parent.insert(node.parent.index(node) + 1, nodes.paragraph(
@@ -170,14 +170,14 @@ def merge_marks(app, env, docnames, other):
 
 def book_counts(env):
     """The book's labelled displays, and how many of them are tied and untied."""
-    entries = [mark for marks in _marks(env).values() for _, mark in marks]
+    entries = [mark for marks in _marks(env).values() for _, _, mark in marks]
     return {"labelled": len(entries), "tied": sum(1 for m in entries if m and m.status == "tied"),
             "untied": sum(1 for m in entries if m and m.status == "untied")}
 
 
-def equation_number(env, docname, label):
-    """The number the book prints for the display ``label`` of ``docname`` (such as "2.3"), or None."""
-    number = env.toc_fignumbers.get(docname, {}).get("displaymath", {}).get(f"equation-{label}")
+def equation_number(env, docname, node_id):
+    """The number the book prints for the display of id ``node_id`` in ``docname`` (such as "2.3"), or None."""
+    number = env.toc_fignumbers.get(docname, {}).get("displaymath", {}).get(node_id)
     return ".".join(map(str, number)) if number else None
 
 
@@ -188,10 +188,12 @@ class FoldChecks(SphinxPostTransform):
     formats = ("html",)
 
     def run(self, **kwargs):
+        ids = {node["label"]: node["ids"][0] for node in self.document.findall(nodes.math_block) if node.get("label")}
         for cell in _check_cells(self.document).values():
             if not cell.get("hide_mode"):
                 continue
-            numbers = [equation_number(self.env, self.env.docname, label) for label in cell.get("booktie_labels", [])]
+            numbers = [equation_number(self.env, self.env.docname, ids[label])
+                       for label in cell.get("booktie_labels", []) if label in ids]
             numbers = [f"({n})" for n in numbers if n]
             of = f" of {', '.join(numbers[:-1])} and {numbers[-1]}" if len(numbers) > 1 else \
                 f" of {numbers[0]}" if numbers else ""
@@ -234,10 +236,10 @@ def ledger(app, fromdocname, counts):
     """The ledger's nodes: the counts, the mutation figures, and one row per labelled display."""
     env, found = app.env, []
     for docname, marks in _marks(env).items():
-        for label, mark in marks:
-            number = equation_number(env, docname, label)
+        for label, node_id, mark in marks:
+            number = equation_number(env, docname, node_id)
             key = tuple(int(n) for n in number.split(".")) if number else (10**6,)
-            found.append((key, docname, label, number, mark))
+            found.append((key, docname, label, node_id, number, mark))
     text = (f"The book has {counts['labelled']} labelled display equations: {counts['tied']} are tied to their "
             f"checks, and {counts['untied']} are declared untied, each with its reason and the check that "
             "stands in for the tie.")
@@ -254,9 +256,13 @@ def ledger(app, fromdocname, counts):
     group += nodes.thead("", _row("Equation", "Chapter", "How it is checked"))
     body = nodes.tbody()
     group += body
-    for _, docname, label, number, mark in sorted(found, key=lambda item: item[0]):
-        uri = app.builder.get_relative_uri(fromdocname, docname) + f"#equation-{label}"
-        link = nodes.reference("", f"({number})" if number else label, internal=True, refuri=uri)
+    for _, docname, label, node_id, number, mark in sorted(found, key=lambda item: item[0]):
+        shown = f"({number})" if number else label
+        if app.builder.format == "latex":  # Sphinx's LaTeX labels a display equation:docname:label
+            link = nodes.raw("", rf"\hyperref[equation:{docname}:{label}]{{{shown}}}", format="latex")
+        else:
+            uri = app.builder.get_relative_uri(fromdocname, docname) + f"#{node_id}"
+            link = nodes.reference("", shown, internal=True, refuri=uri)
         title = env.titles.get(docname)
         how = "no check" if mark is None else mark.text + (f" ({mark.reason})" if mark.reason else "")
         body += _row(link, title.astext() if title else docname, how)
@@ -287,7 +293,7 @@ def depart_mark_html(self, node):
 
 
 def visit_mark_latex(self, node):
-    self.body.append(r"\par{\hfillootnotesize ")
+    self.body.append(r"\par\nopagebreak\vspace{-\baselineskip}{\hfill\footnotesize ")
 
 
 def depart_mark_latex(self, node):
@@ -331,4 +337,5 @@ def setup(app):
     app.connect("env-merge-info", merge_marks)
     app.connect("env-get-outdated", rewrite_book_wide_pages)
     app.connect("doctree-resolved", fill_ledger)
-    return {"parallel_read_safe": True, "parallel_write_safe": True}
+    # env_version: what this extension keeps in the environment (its marks) changed shape at 2
+    return {"env_version": 2, "parallel_read_safe": True, "parallel_write_safe": True}

@@ -121,8 +121,10 @@ def animation_html(animation, name):
     >>> fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
     >>> anim = FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=2)
     >>> html = animation_html(anim, "demo")
-    >>> "animdemo" in html, html == animation_html(anim, "demo"), "https://" in html, 'aria-label="Frame"' in html
-    (True, True, False, True)
+    >>> "animdemo" in html, html == animation_html(anim, "demo"), "https://" in html
+    (True, True, False)
+    >>> 'aria-label="Frame"' in html
+    True
     >>> plt.close(fig)
     >>> animation_html(anim, "not valid")
     Traceback (most recent call last):
@@ -147,7 +149,8 @@ def player_frames(html):
 
     >>> from matplotlib.animation import FuncAnimation
     >>> fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
-    >>> frames = player_frames(animation_html(FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=3), "demo"))
+    >>> anim = FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=3)
+    >>> frames = player_frames(animation_html(anim, "demo"))
     >>> len(frames), frames[0].shape
     (3, (20, 20, 4))
     >>> plt.close(fig)
@@ -206,9 +209,11 @@ class AnimationOutput:
 
     >>> from matplotlib.animation import FuncAnimation
     >>> fig, ax = plt.subplots(figsize=(1, 1), dpi=20)
-    >>> html = animation_html(FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=3), "demo")
+    >>> anim = FuncAnimation(fig, lambda i: ax.set_xlim(0, i + 1), frames=3)
+    >>> html = animation_html(anim, "demo")
     >>> plt.close(fig)
-    >>> bundle = AnimationOutput(html, alt="A growing axis.", stills=[0, 2])._repr_mimebundle_()
+    >>> output = AnimationOutput(html, alt="A growing axis.", stills=[0, 2])
+    >>> bundle = output._repr_mimebundle_()
     >>> sorted(bundle), 'alt="A growing axis."' in bundle["text/html"]
     (['image/png', 'text/html', 'text/plain'], True)
     >>> bundle["text/plain"].removesuffix(STILL_NOTE)  # the caption ends with STILL_NOTE
