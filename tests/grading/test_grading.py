@@ -262,6 +262,41 @@ def test_a_child_that_kills_its_server_costs_only_its_own_question(pool):
         assert killed.failure and run_question(session, ["def f():\n    return 4"], "f", "function", [[]]).results == [{"value": 4.0}]
 
 
+def test_a_job_past_the_time_budget_is_cut_short_and_no_job_runs_after_it(pool):
+    import time
+
+    from grading.sandbox.outside import budget_message
+
+    sleeper = ["import time\ndef f():\n    time.sleep(60)\n    return 1"]
+    with Session(pool, budget_seconds=2) as session:
+        begun = time.monotonic()
+        cut = run_question(session, sleeper, "f", "function", [[]], Limits(cpu_seconds=30))
+        assert cut.failure == budget_message(2) == "not graded: the submission's time budget of 2 s ran out"
+        assert time.monotonic() - begun < 3 and session.server is None and session.out_of_time
+        assert run_question(session, ["def f():\n    return 4"], "f", "function", [[]]).failure == budget_message(2)
+
+
+def test_a_submission_whose_budget_runs_out_before_it_is_read_gets_every_test_saying_so():
+    results = grade_notebook(master_path("ex02-angular-velocity"), "ex02-angular-velocity", QUICK, budget_seconds=0.001)
+    message = "not graded: the submission's time budget of 0.001 s ran out"
+    assert results["score"] == 0 and len(results["tests"]) == 22 and results["extra_data"]["error"] == message
+    assert all(t["output"].startswith(message) for t in results["tests"])
+    unlimited = grade_notebook(Path(__file__).parent / "corpus" / "honest.ipynb", "ex02-angular-velocity", QUICK,
+                               budget_seconds=None)
+    assert unlimited["score"] == 10 and "budget" not in json.dumps(unlimited)
+
+
+def test_the_time_budget_is_an_option_of_grade_and_batch_300_s_by_default(capsys):
+    from grading.cli import parser
+
+    assert parser().parse_args(["grade", "x.ipynb"]).budget_seconds == 300
+    assert parser().parse_args(["batch", "f", "--exercise", "e", "--budget-seconds", "2.5"]).budget_seconds == 2.5
+    for wrong in ("0", "-1", "inf", "nan", "soon"):
+        with pytest.raises(SystemExit):
+            parser().parse_args(["grade", "x.ipynb", "--budget-seconds", wrong])
+    assert "expected a number of seconds above 0" in capsys.readouterr().err
+
+
 def test_the_oom_killer_takes_the_sandbox_before_the_grader(pool):
     server = pool.take()
     try:

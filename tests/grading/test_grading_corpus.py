@@ -44,11 +44,19 @@ HELPER_PORT = 47111
 
 
 def by_exercise():
-    """{exercise: the names of the corpus's notebooks graded as that exercise}."""
+    """{(exercise, time budget or None): the names of the corpus's notebooks graded as that exercise with that
+    budget}: an entry's "budget_seconds" is the time budget of each of its submissions (a small one, so that the
+    test takes seconds), passed to its batch with --budget-seconds."""
     groups = {}
     for name, entry in MANIFEST.items():
-        groups.setdefault(entry["exercise"], []).append(name)
+        groups.setdefault((entry["exercise"], entry.get("budget_seconds")), []).append(name)
     return groups
+
+
+def batch_options(budget):
+    """The options of a batch: CPU limits of 2 s, or, with a time budget, the default limits (a job may take
+    longer than what is left of the budget) and that budget."""
+    return ["--cpu-seconds", "2"] if budget is None else ["--budget-seconds", str(budget)]
 
 
 def write_corpus(folder, names):
@@ -141,14 +149,14 @@ def graded(request, tmp_path_factory):
     rows, results, stdout = {}, {}, []
     helper = AnswerHelper()
     try:
-        for exercise, names in by_exercise().items():
-            batch = folder / exercise
+        for (exercise, budget), names in by_exercise().items():
+            batch = folder / (exercise if budget is None else f"{exercise}-budget-{budget}")
             batch.mkdir()
             os.chmod(batch, 0o777)
             write_corpus(batch, names)
             csv_path = batch / "grades.csv"
             command = grading_command(prefix, "batch", str(batch), "--exercise", exercise, "--csv", str(csv_path),
-                                      "--cpu-seconds", "2", "--jobs", "2")
+                                      *batch_options(budget), "--jobs", "2")
             done = subprocess.run(command, capture_output=True, text=True, timeout=1200, cwd=batch)
             assert done.returncode == 0, done.stderr[-3000:]
             with open(csv_path, newline="") as f:
@@ -187,6 +195,20 @@ def test_every_results_json_is_strict_bounded_and_lists_every_question(graded):
         assert results["score"] == entry["score"] and "\\ud" not in text and len(text) < 150_000, name
         if name != "empty.ipynb":
             assert len(results["tests"]) == count_listed_tests(entry["exercise"]), name
+
+
+def test_a_submission_past_its_time_budget_is_stopped_in_time_and_says_so(graded):
+    """Its results.json is written within its budget (and a few seconds to stop its sandbox), and every test
+    not graded within the budget says why."""
+    _, rows, paths, _, _ = graded
+    for name, entry in MANIFEST.items():
+        if "budget_seconds" in entry:
+            budget, results = entry["budget_seconds"], json.loads(paths[name].read_text(encoding="utf-8"))
+            message = f"not graded: the submission's time budget of {budget} s ran out"
+            assert results["execution_time"] < budget + 3, name
+            assert rows[name]["error"] == message and results["output"].splitlines()[1] == message, name
+            late = [t for t in results["tests"] if t["score"] == 0]
+            assert late and all(message in t["output"] for t in late), name
 
 
 def test_names_that_show_alike_say_which_file_they_are(graded):

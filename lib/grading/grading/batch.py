@@ -24,7 +24,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from .files import MAX_NOTEBOOK_BYTES, read_regular_file
-from .grader import grade_notebook
+from .grader import BUDGET_SECONDS, grade_notebook
 from .paths import master_path
 from .results import error_results, error_text, printable, question_scores, write_results
 from .sandbox.outside import ServerPool
@@ -155,8 +155,12 @@ class Journal:
             self.rows[row[1]] = row
 
 
-def grade_folder(folder, exercise, csv_path, jobs=2, limits=None, resume=False, allow_unconfined=False, progress=None):
+def grade_folder(folder, exercise, csv_path, jobs=2, limits=None, resume=False, allow_unconfined=False, progress=None,
+                 budget_seconds=BUDGET_SECONDS):
     """Grade every *.ipynb in ``folder`` into ``csv_path`` (see the module's docstring); the rows, in name order.
+
+    Each submission has its own time budget of ``budget_seconds`` (:func:`grading.grader.grade_notebook`):
+    none holds a worker past it.
 
     ``progress(done, total, name, score)`` is called after each submission is written (from the
     grading threads, one at a time).
@@ -192,7 +196,7 @@ def grade_folder(folder, exercise, csv_path, jobs=2, limits=None, resume=False, 
 
     def grade_one(path):
         try:
-            results = grade_notebook(path, exercise, limits, pool)
+            results = grade_notebook(path, exercise, limits, pool, budget_seconds)
         except Exception as exc:  # an internal failure on one submission must not stop the batch
             results = error_results(f"the grader could not grade this submission: {type(exc).__name__}: {exc}")
         try:

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from .paths import solutions_dir
-from .sandbox.shared.limits import CPU_SECONDS, Limits
+from .sandbox.shared.limits import BUDGET_SECONDS, CPU_SECONDS, Limits
 
 
 def pick_submission(path, exercise):
@@ -26,6 +26,17 @@ def pick_submission(path, exercise):
     return None, f"{len(notebooks)} notebooks were submitted; submit one, named {exercise or 'exNN-name'}.ipynb"
 
 
+def positive_seconds(text):
+    """A --budget-seconds value: a number of seconds above 0."""
+    try:
+        seconds = float(text)
+    except ValueError:
+        seconds = 0.0
+    if not 0 < seconds < float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a number of seconds above 0, got {text!r}")
+    return int(seconds) if seconds.is_integer() else seconds
+
+
 def cmd_grade(args):
     from .grader import grade_notebook
     from .results import error_results, write_results
@@ -35,7 +46,8 @@ def cmd_grade(args):
         submission, problem = pick_submission(args.submission, args.exercise)
         with ServerPool(spares=1, ahead=0 if problem else 1, allow_unconfined=args.unsafe_no_sandbox) as pool:
             results = error_results(problem) if problem else grade_notebook(submission, args.exercise,
-                                                                            Limits(args.cpu_seconds), pool)
+                                                                            Limits(args.cpu_seconds), pool,
+                                                                            args.budget_seconds)
     except Exception as exc:  # results.json is written whatever happens
         results = error_results(f"the grader could not grade this submission: {type(exc).__name__}: {exc}")
     write_results(results, args.out)
@@ -68,7 +80,7 @@ def cmd_batch(args):
     from .spec import load_spec
 
     rows = grade_folder(args.folder, args.exercise, args.csv, args.jobs, Limits(args.cpu_seconds), args.resume,
-                        args.unsafe_no_sandbox, progress=Progress())
+                        args.unsafe_no_sandbox, progress=Progress(), budget_seconds=args.budget_seconds)
     if args.report:
         from .report import build_report
 
@@ -126,6 +138,9 @@ def parser():
                        help="keep the rows of an interrupted batch whose submission and grader are unchanged")
     for command in (grade, batch):
         command.add_argument("--cpu-seconds", type=int, default=CPU_SECONDS, help="CPU time limit per question")
+        command.add_argument("--budget-seconds", type=positive_seconds, default=BUDGET_SECONDS,
+                             help="time budget of one submission, all its questions (default: %(default)s s, below "
+                                  "Gradescope's 10 minutes): what is not graded when it runs out scores 0")
         command.add_argument("--unsafe-no-sandbox", action="store_true",
                              help="where no sandbox can be had, run submitted code with limits only (your own notebook only)")
     gradescope = commands.add_parser("gradescope", help="build a Gradescope autograder zip")

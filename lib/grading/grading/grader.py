@@ -18,7 +18,7 @@ from .compare import diagnose, raised_verdict
 from .files import nbformat_schemas, read_submission
 from .reference import expected_answers, expected_mistakes, reference_sources
 from .results import case_line, finish
-from .sandbox.outside import Inspection, Limits, ServerPool, Session, inspect_notebook, run_question
+from .sandbox.outside import BUDGET_SECONDS, Inspection, Limits, ServerPool, Session, budget_message, inspect_notebook, run_question
 from .sandbox.shared.text import EXERCISE_CHARS, KIND_CHARS, NAME_CHARS, SHOWN_LOOKALIKES, clip
 from .spec import VISIBILITIES, case_points, exercise_ids, load_spec
 
@@ -120,14 +120,25 @@ def replaced_note(run, references):
             "so that a mistake there costs only that question")
 
 
+def not_graded(cases, session):
+    """(verdicts, header) of a group not graded within the submission's time budget."""
+    message = budget_message(session.budget_seconds)
+    return [(False, message, "not graded: the time budget ran out")] * len(cases), message
+
+
 def grade_group(spec, question, cases, expected, mistakes, inspection, session, limits):
-    """(verdicts, header) for one visibility group of a question, run in its own child."""
+    """(verdicts, header) for one visibility group of a question, run in its own child (none once the
+    submission's time budget has run out, nor for a job it cut short)."""
     notes = inspection.notes + inspection.problems
+    if session.out_of_time:
+        return not_graded(cases, session)
     if question.name not in inspection.defined:
         return [(False, "not found", "not found")] * len(cases), not_found_message(question, inspection)
     references = references_for(spec, question, inspection)
     run = run_question(session, inspection.cells, question.name, question.kind, [list(c.args) for c in cases], limits,
                        question.symbols, references)
+    if session.ran_out:  # the budget ran out while this job ran
+        return not_graded(cases, session)
     notes = notes + run.problems + ([note] if (note := replaced_note(run, references)) else [])
     if run.failure:
         kind = "did not run: " + run.failure.split(":")[0][:KIND_CHARS]
@@ -189,17 +200,20 @@ def choose_exercise(given, named):
     return None, "", "the notebook metadata names no exercise; pass --exercise exNN-name to say which exercise this is"
 
 
-def grade_notebook(path, exercise=None, limits=None, pool=None):
+def grade_notebook(path, exercise=None, limits=None, pool=None, budget_seconds=BUDGET_SECONDS):
     """The results.json dict for the notebook at ``path`` (never raises for a bad submission).
 
     ``exercise`` given, the submission cannot change it; taken from its metadata, the output says so.
+    ``budget_seconds`` (None: none) after the start, no job of the submission is waited for: what is not
+    graded by then scores 0 and says why, and this returns within the budget (and the moment it takes to stop
+    the submission's sandbox).
     """
     if pool is None:
         with ServerPool() as pool:
-            return grade_notebook(path, exercise, limits, pool)
+            return grade_notebook(path, exercise, limits, pool, budget_seconds)
     start, limits = time.monotonic(), limits or Limits()
     data, error = read_submission(path)
-    with Session(pool) as session:
+    with Session(pool, budget_seconds, start) as session:
         inspection = Inspection(error=error) if error else inspect_notebook(session, data, all_targets(), nbformat_schemas(), limits)
         exercise, how, note = choose_exercise(exercise, inspection.exercise)
         if exercise is None:
@@ -216,4 +230,6 @@ def grade_notebook(path, exercise=None, limits=None, pool=None):
             return finish(start, failed_everywhere(spec, msg), spec.max_score, "\n".join([*notes, msg]), graded_as)
         failures = []
         tests = grade_questions(spec, inspection, session, limits, failures)
+        if session.ran_out:
+            notes.insert(0, budget_message(budget_seconds))
     return finish(start, tests, spec.max_score, "\n".join(notes), graded_as, failures)

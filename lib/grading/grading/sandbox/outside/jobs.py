@@ -1,17 +1,20 @@
 """The two jobs as the grader asks for them: inspect a notebook, run one question on some cases.
 
 A :class:`Session` is the sandbox of one submission: a fresh server from the pool, replaced by
-another fresh one if a job kills it (only this submission's jobs ever go to its servers).
+another fresh one if a job kills it (only this submission's jobs ever go to its servers). A session
+may have a deadline, the end of the submission's time budget: no wait for its servers lasts past it,
+and once it has passed no job runs (:attr:`Session.out_of_time` says so).
 """
 
 import json
 import signal
+import time
 from dataclasses import dataclass, field
 
 from ..shared import protocol
 from ..shared.limits import Limits
 from ..shared.text import REASON_CHARS, clip
-from .server import SandboxFailure, ServerGone
+from .server import OutOfTime, SandboxFailure, ServerGone
 
 
 @dataclass
@@ -41,22 +44,49 @@ class Inspection:
     unusual: list = field(default_factory=list)
 
 
-class Session:
-    """The servers of one submission, taken from ``pool`` as needed."""
+def budget_message(budget_seconds):
+    """What a question not graded within the submission's time budget says.
 
-    def __init__(self, pool):
+    >>> budget_message(300)
+    "not graded: the submission's time budget of 300 s ran out"
+    """
+    return f"not graded: the submission's time budget of {budget_seconds:g} s ran out"
+
+
+class Session:
+    """The servers of one submission, taken from ``pool`` as needed; ``budget_seconds`` (None: no budget) after
+    ``start`` (a ``time.monotonic()`` value, default now), no job is waited for."""
+
+    def __init__(self, pool, budget_seconds=None, start=None):
         self.pool, self.server, self.failure = pool, None, ""
+        self.budget_seconds, self.ran_out = budget_seconds, False
+        start = time.monotonic() if start is None else start
+        self.deadline = None if budget_seconds is None else start + budget_seconds
+
+    @property
+    def out_of_time(self):
+        """Whether the time budget has run out (then no job runs): a job was cut short by it, or it has passed."""
+        self.ran_out = self.ran_out or (self.deadline is not None and time.monotonic() >= self.deadline)
+        return self.ran_out
 
     def job(self, request, wall_seconds):
-        """The Outcome of one job, or a str saying why it could not run (then no code ran)."""
+        """The Outcome of one job, or a str saying why it could not run (then no code ran, or the budget ran out
+        while it ran: its servers are stopped)."""
         if self.failure:
             return self.failure
         for _ in range(2):  # a server found dead before the job started is replaced once
+            if self.out_of_time:
+                self.close()
+                return budget_message(self.budget_seconds)
             try:
                 if self.server is None or not self.server.alive:
                     self.close()
                     self.server = self.pool.take()
-                return self.server.run(request, wall_seconds)
+                return self.server.run(request, wall_seconds, self.deadline)
+            except OutOfTime:
+                self.close()
+                self.ran_out = True
+                return budget_message(self.budget_seconds)
             except ServerGone:
                 self.close()
             except SandboxFailure as exc:
@@ -132,7 +162,7 @@ def inspect_notebook(session, data, targets, schemas, limits=None):
     reply, failure = reply_of(session.job(request, limits.wall_seconds), limits)
     if failure:
         return Inspection(error=f"the notebook could not be read within the grader's limits: {failure}"
-                          if not session.failure else failure)
+                          if not (session.failure or session.out_of_time) else failure)
     checked = protocol.check_inspect_reply(reply)
     if checked is None:
         return Inspection(error="the notebook could not be read: the reader's reply was malformed")

@@ -10,6 +10,7 @@ import shutil
 import signal
 import socket
 import subprocess
+import time
 from dataclasses import dataclass
 
 from ..shared import protocol
@@ -28,6 +29,25 @@ GRACE_SECONDS = 10
 
 class SandboxFailure(Exception):
     """The sandbox could not be started or confined: no submitted code ran."""
+
+
+class OutOfTime(Exception):
+    """The submission's time budget ran out while waiting for the server (which is then stopped)."""
+
+
+def seconds_before(deadline, seconds):
+    """How long a wait of ``seconds`` may last before ``deadline`` (a ``time.monotonic()`` value, None for none),
+    and whether the deadline is what cuts it short.
+
+    >>> seconds_before(None, 30), seconds_before(time.monotonic() + 1000, 30)
+    ((30, False), (30, False))
+    >>> seconds_before(time.monotonic() - 1, 30)
+    (0.0, True)
+    """
+    if deadline is None:
+        return seconds, False
+    left = max(0.0, deadline - time.monotonic())
+    return (seconds, False) if left > seconds else (left, True)
 
 
 class ServerGone(Exception):
@@ -77,9 +97,14 @@ class Server:
         self.sock = ours
         self.confinement = None
 
-    def receive(self, seconds):
-        """The next control message; None when ``seconds`` pass first; EOFError if the server is gone."""
+    def receive(self, seconds, deadline=None):
+        """The next control message; None when ``seconds`` pass first; EOFError if the server is gone; OutOfTime
+        (the server stopped) if ``deadline`` passes first."""
+        seconds, cut = seconds_before(deadline, seconds)
         if not select.select([self.sock], [], [], max(0.0, seconds))[0]:
+            if cut:
+                self.close()
+                raise OutOfTime
             return None
         try:
             data = self.sock.recv(protocol.MESSAGE_BYTES)
@@ -92,12 +117,13 @@ class Server:
     def stderr_text(self):
         return os.pread(self.stderr, 2000, 0).decode(errors="replace").strip()
 
-    def ready(self):
-        """Wait until the server is confined; SandboxFailure (saying why) if it is not."""
+    def ready(self, deadline=None):
+        """Wait until the server is confined; SandboxFailure (saying why) if it is not, OutOfTime if ``deadline``
+        passes first."""
         if self.confinement is not None:
             return self.confinement
         try:
-            hello = self.receive(STARTUP_SECONDS)
+            hello = self.receive(STARTUP_SECONDS, deadline)
         except (EOFError, ValueError):
             hello = {}
         if hello is None:
@@ -111,18 +137,19 @@ class Server:
         self.confinement = [clip(step, DETAIL_CHARS) for step in hello.get("confinement", [])]
         return self.confinement
 
-    def run(self, request, wall_seconds):
+    def run(self, request, wall_seconds, deadline=None):
         """Run one job (request bytes, see :mod:`grading.sandbox.shared.protocol`); an Outcome.
 
         ServerGone if the server had stopped before the child started; SandboxFailure if it
-        never got confined.
+        never got confined; OutOfTime if ``deadline`` (a ``time.monotonic()`` value) passes before
+        the job is done, whatever the server does (then the server and the child are stopped).
         """
-        self.ready()
+        self.ready(deadline)
         request_fd, reply_fd = memfd("grading-request", request, sealed=True), memfd("grading-reply")
         try:
             try:
                 socket.send_fds(self.sock, [protocol.encode({"wall_seconds": wall_seconds})], [request_fd, reply_fd])
-                started = self.receive(START_SECONDS)
+                started = self.receive(START_SECONDS, deadline)
             except (OSError, EOFError) as exc:
                 raise ServerGone(str(exc)) from exc
             finally:
@@ -131,7 +158,7 @@ class Server:
                 self.close()
                 return Outcome(-signal.SIGKILL, True, b"")
             try:
-                done = self.receive(wall_seconds + GRACE_SECONDS)
+                done = self.receive(wall_seconds + GRACE_SECONDS, deadline)
             except EOFError:
                 done = {"gone": True}
             if done is None or "gone" in done:

@@ -1,4 +1,5 @@
-"""The limits of one child (one job): CPU seconds, wall-clock seconds and memory.
+"""The limits of one child (one job): CPU seconds, wall-clock seconds and memory; and the time budget
+of one submission (all its jobs), which the grader keeps (no child is told it).
 
 The grader puts them in each request (:meth:`Limits.as_request`); the child reads them back
 (``Limits(**request["limits"])``) and sets them on itself before it reads anything else.
@@ -9,6 +10,10 @@ from dataclasses import dataclass
 #: Default limits per job.
 CPU_SECONDS = 5
 MEMORY_BYTES = 2 * 1024**3
+
+#: The default time budget of one submission, in seconds: what is not graded when it runs out scores 0
+#: (Gradescope stops an autograder after 10 minutes by default, and the results.json must be written by then).
+BUDGET_SECONDS = 300
 
 
 @dataclass(frozen=True)
