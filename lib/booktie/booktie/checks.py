@@ -72,7 +72,7 @@ def check_numeric(label, actual, expected, atol=1e-12, untied=None):
         where = tuple(int(i) for i in np.unravel_index(np.argmax(err), err.shape))
         raise AssertionError(f"{label} fails: entry {where} differs by {err[where]:.3g} (atol {atol:g})")
     print(f"{label}: holds numerically (atol {atol:g})")
-    _declare_untied(label, untied, f"numerically, atol {atol:g}")
+    _declare_untied(label, untied, f"numerically, atol {atol:.1g}")
 
 
 def check_property(label, condition, description, untied=None):
