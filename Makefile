@@ -15,11 +15,16 @@ MATHJAX := _mathjax/mathjax/es5/tex-chtml.js
 # Debian's packages that `make test` installs when they are missing (apt-get, as root or through
 # sudo, always --no-install-recommends): Chromium and its driver for the browser tests (tests/browser/);
 # bubblewrap, libseccomp, capsh and setpriv for the grader's sandbox and its tests; TeX Live and
-# fonts for the PDF edition (also `make book`, where it can install them); poppler for its tests
+# fonts for the PDF edition (also `make book`, where it can install them); poppler for its tests;
+# Node.js and npm (when there is no npm) to install the axe-core of the browser tests' accessibility audit
 BROWSER_PACKAGES := chromium chromium-driver fonts-dejavu-core fonts-liberation
 SANDBOX_PACKAGES := bubblewrap libcap2-bin libseccomp2 util-linux
 LATEX_PACKAGES := texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended texlive-xetex latexmk fonts-freefont-otf fonts-dejavu-core
 POPPLER_PACKAGES := poppler-utils
+NODE_PACKAGES := nodejs npm
+# axe-core, pinned exactly by its lockfile, installed from the npm registry into tests/browser/axe/node_modules
+AXE_PACKAGE := tests/browser/axe
+AXE := $(AXE_PACKAGE)/node_modules/axe-core/axe.min.js
 SUDO := $(shell test "$$(id -u)" -eq 0 || echo sudo)
 # apt-get can install: it is there, and this is root or sudo asks no password
 CAN_APT = command -v apt-get >/dev/null && { test "$$(id -u)" -eq 0 || sudo -n true 2>/dev/null; }
@@ -32,7 +37,8 @@ TEX_FOUND = command -v xelatex >/dev/null && command -v latexmk >/dev/null && \
 NO_TEX := the PDF edition needs XeLaTeX, latexmk and GNU FreeFont: install TeX Live \
   (Debian, Ubuntu, WSL: sudo apt-get install $(LATEX_PACKAGES); macOS: MacTeX), then run make pdf
 
-.PHONY: setup lab-setup lab mathjax browser sandbox latex poppler pdf html book lint check test test-fp test-pythons bench exercises clean
+.PHONY: setup lab-setup lab mathjax browser axe sandbox latex poppler pdf html book lint check test \
+  test-fp test-pythons bench exercises clean
 
 setup: $(INSTALLED)
 
@@ -73,6 +79,14 @@ $(MATHJAX): $(INSTALLED)
 
 browser:
 	@test -x /usr/bin/chromium -a -x /usr/bin/chromedriver || { $(call apt,$(BROWSER_PACKAGES),the browser tests); }
+
+axe: $(AXE)
+
+# npm ci: exactly the lockfile's axe-core (its integrity checked), no install scripts run; again when the pin changes
+$(AXE): $(AXE_PACKAGE)/package.json $(AXE_PACKAGE)/package-lock.json
+	@command -v npm >/dev/null || { $(call apt,$(NODE_PACKAGES),the browser tests' axe-core); }
+	npm ci --prefix $(AXE_PACKAGE) --ignore-scripts --no-audit --no-fund
+	test -f $@ && touch $@
 
 # The grader's sandbox: bubblewrap (namespaces), libseccomp (its seccomp filter); capsh (libcap2-bin)
 # and setpriv (util-linux) let the tests grade as in a container and as an unprivileged user
@@ -116,7 +130,7 @@ lint: setup
 check: lint
 	$(BIN)/python -m pytest -m unit -q
 
-test: lint latex book browser poppler sandbox lab-setup
+test: lint latex book browser axe poppler sandbox lab-setup
 	$(BIN)/python -m pytest --durations=10
 
 # The numeric tests again under other floating-point environments (tests/fp_environments.py)

@@ -29,7 +29,7 @@ TIERS = {
     "book": ("the built book (make book)", ["tests/book/test_ties.py", "tests/book/test_tie_mutations.py",
                                             "tests/book/test_chapter_outputs.py", "tests/book/test_make_book_without_root.py",
                                             "tests/book/test_build_extensions.py"]),
-    "browser": ("the built book and Debian's Chromium (make browser)", ["tests/browser/"]),
+    "browser": ("the built book, Debian's Chromium (make browser) and axe-core (make axe)", ["tests/browser/"]),
     "pdf": ("the PDF edition (make pdf) and poppler", ["tests/book/test_pdf_edition.py"]),
     "sandbox": ("the grader's sandbox: bubblewrap, libseccomp (make sandbox)",
                 ["tests/grading/test_grading.py", "tests/grading/test_grading_corpus.py", "tests/grading/test_grading_exercises.py",

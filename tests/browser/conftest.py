@@ -21,6 +21,9 @@ from tests.support.book import HTML as BOOK
 from tests.support.book import ROOT, toc_documents
 
 ARTIFACTS = ROOT / "artifacts" / "screenshots"
+# axe-core, installed from the npm registry by `make axe` at the version tests/browser/axe/package-lock.json pins
+AXE_PACKAGE = ROOT / "tests" / "browser" / "axe"
+AXE = AXE_PACKAGE / "node_modules" / "axe-core" / "axe.min.js"
 CHROMIUM = Path("/usr/bin/chromium")
 CHROMEDRIVER = Path("/usr/bin/chromedriver")
 WINDOW = (1280, 900)
@@ -276,6 +279,43 @@ def zoomed(driver, visit):
 
     yield open_page
     driver.execute_cdp_cmd("Emulation.clearDeviceMetricsOverride", {})
+
+
+# axe.run on the whole page: its violations, each with up to five of the elements it found
+AXE_RUN = """
+const done = arguments[arguments.length - 1];
+axe.run(document, {resultTypes: ['violations']}).then(
+    results => done(results.violations.map(v => ({
+      id: v.id, impact: v.impact, help: v.help,
+      targets: v.nodes.slice(0, 5).map(n => n.target.join(' ')), count: v.nodes.length}))),
+    error => done('axe failed: ' + error));
+"""
+
+
+@pytest.fixture(scope="session")
+def axe_source():
+    """axe.min.js, read from disk: the audit downloads nothing, and runs the axe-core that the lockfile pins."""
+    pinned = json.loads((AXE_PACKAGE / "package-lock.json").read_text(encoding="utf-8"))
+    pinned = pinned["packages"]["node_modules/axe-core"]["version"]
+    if not AXE.is_file():
+        pytest.fail(f"no axe-core at {AXE}: run `make axe` (npm ci of {AXE_PACKAGE.relative_to(ROOT)}/)")
+    installed = json.loads((AXE.parent / "package.json").read_text(encoding="utf-8"))["version"]
+    if installed != pinned:
+        pytest.fail(f"axe-core {installed} installed, {pinned} pinned: run `make axe`")
+    return AXE.read_text(encoding="utf-8")
+
+
+@pytest.fixture(scope="session")
+def axe(driver, axe_source):
+    """axe(): the axe-core violations of the page the browser shows (axe.min.js injected into it first)."""
+
+    def audit():
+        driver.execute_script(axe_source)
+        violations = driver.execute_async_script(AXE_RUN)
+        assert isinstance(violations, list), violations
+        return violations
+
+    return audit
 
 
 # Violations below "serious" that the axe-core audit found: (page, theme, violation), listed at the end.

@@ -1,30 +1,25 @@
 """Accessibility of the HTML edition: what screen readers, keyboards and zoom get from each page.
 
-An axe-core audit of every page in the light and the dark theme (axe-core comes inside the
-pinned selenium-axe-python package: nothing is downloaded), run in the suite's headless
-Chromium: a violation of impact "serious" or "critical" fails; the others are listed at the end
-of the run. Then what axe cannot judge: that alt texts say something, that every formula carries
-MathML for a screen reader, that pages reflow at 200% zoom, that the animation player works from
-the keyboard, and that a page has one search field.
+An axe-core audit of every page in the light and the dark theme (axe-core from the npm registry,
+pinned by tests/browser/axe/package-lock.json and installed by `make axe`: nothing is downloaded
+at test time), run in the suite's headless Chromium: a violation of impact "serious" or
+"critical" fails; the others are listed at the end of the run. Then what axe cannot judge: that
+alt texts say something, that every formula carries MathML for a screen reader, that pages
+reflow at 200% zoom, that the animation player and the folds of code work from the keyboard,
+and that a page has one search field.
 """
 
 import re
 
 import pytest
+from selenium.common.exceptions import TimeoutException
 from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
-from selenium_axe_python import Axe
+from selenium.webdriver.support import expected_conditions
+from selenium.webdriver.support.ui import WebDriverWait
 
 BLOCKING = ("serious", "critical")
-AXE_RUN = """
-const done = arguments[arguments.length - 1];
-axe.run(document, {resultTypes: ['violations']}).then(
-    results => done(results.violations.map(v => ({
-      id: v.id, impact: v.impact, help: v.help,
-      targets: v.nodes.slice(0, 5).map(n => n.target.join(' ')), count: v.nodes.length}))),
-    error => done('axe failed: ' + error));
-"""
 # An alt text that names a file or a kind of picture instead of saying what it shows
 UNHELPFUL_ALT = re.compile(r"\.(png|jpe?g|gif|svg)\b|_images/|^(png|image|figure|plot|graph|animation)$", re.I)
 SEARCH_CONTROLS = """
@@ -47,12 +42,9 @@ return {
 };
 """
 @pytest.mark.parametrize("theme", ["light", "dark"])
-def test_axe_finds_no_serious_violation(themed, driver, accessibility_notes, page, theme):
+def test_axe_finds_no_serious_violation(themed, axe, accessibility_notes, page, theme):
     themed(page, theme)
-    axe = Axe(driver)
-    axe.inject()
-    violations = driver.execute_async_script(AXE_RUN)
-    assert isinstance(violations, list), violations
+    violations = axe()
     accessibility_notes.extend((page, theme, v) for v in violations if v["impact"] not in BLOCKING)
     blocking = [f"{v['impact']} {v['id']} ({v['help']}): {v['count']} elements, e.g. {v['targets']}"
                 for v in violations if v["impact"] in BLOCKING]
@@ -141,3 +133,28 @@ def test_animation_player_works_from_the_keyboard(visit, driver, pages):
             assert int(slider.get_attribute("value")) == frame + 1, f"{where}: Enter on 'Next frame' does not step"
             assert picture.get_attribute("src") != shown, f"{where}: 'Next frame' does not change the picture"
     assert players, "no animation player (matplotlib to_jshtml) in any page"
+
+
+def test_folds_of_code_open_from_the_keyboard(visit, driver, chapters):
+    """Tab reaches the summary of each fold of code (MyST-NB's hide-input) in chapter 1, named by the
+    words it shows, and Enter opens it: the code shows."""
+    chapter = chapters[0]
+    driver.get(visit(chapter).url)
+    summaries = driver.find_elements(By.CSS_SELECTOR, "article.bd-article details.hide > summary")
+    assert summaries, f"{chapter}: no fold of code (hide-input) to open"
+    for number, summary in enumerate(summaries, 1):
+        where, fold = f"{chapter}, fold {number}", summary.find_element(By.XPATH, "..")
+        code = fold.find_element(By.CSS_SELECTOR, ".cell_input pre")
+        assert not code.is_displayed(), f"{where}: the code shows before the fold is opened"
+        driver.execute_script("arguments[0].scrollIntoView({block: 'center'}); arguments[0].focus();", summary)
+        press(driver, Keys.SHIFT, Keys.TAB)
+        press(driver, Keys.TAB)
+        assert focused(driver) == summary, f"{where}: Tab goes to {focused(driver).get_attribute('outerHTML')[:80]}"
+        assert summary.text and summary.text in summary.accessible_name, (
+            f"{where}: named {summary.accessible_name!r}, showing {summary.text!r}")
+        press(driver, Keys.ENTER)
+        assert fold.get_attribute("open") is not None, f"{where}: Enter does not open it"
+        try:  # MyST-NB fades the code in (0.3 s, from opacity 0)
+            WebDriverWait(driver, 2).until(expected_conditions.visibility_of(code))
+        except TimeoutException:
+            pytest.fail(f"{where}: open, but its code does not show")

@@ -12,7 +12,6 @@ import sys
 
 import pytest
 from selenium.webdriver.common.by import By
-from selenium_axe_python import Axe
 
 from tests.browser.conftest import IMAGES, drain_logs
 from tests.support.book import ROOT
@@ -66,9 +65,6 @@ def test_report_loads_nothing_and_logs_nothing(opened, report):
     assert [m for m in console if m["level"] in ("SEVERE", "WARNING")] == []
 
 
-def test_report_has_no_serious_accessibility_violation(opened, driver):
-    axe = Axe(driver)
-    axe.inject()
-    results = axe.run()
-    blocking = [v["id"] for v in results["violations"] if v["impact"] in ("serious", "critical")]
+def test_report_has_no_serious_accessibility_violation(opened, axe):
+    blocking = [v["id"] for v in axe() if v["impact"] in ("serious", "critical")]
     assert blocking == []
