@@ -16,6 +16,7 @@ import pytest
 
 from rigidbody.plot import STILL_NOTE
 from tests.support.book import CONFIG, HTML, PDF, PDF_NAME, toc_documents
+from tests.support.check_cells import CHECK_CALL, CHECK_OUTPUT
 
 POPPLER = ("/usr/bin/pdftotext", "/usr/bin/pdftoppm", "/usr/bin/pdfinfo")
 # HTML words per PDF page: the page count must lie in [words / MOST, words / FEWEST]
@@ -26,9 +27,6 @@ BOX = re.compile(r"\b(Axiom|Theorem|Lemma|Algorithm|Definition|Remark|Conjecture
 
 
 FORMULA = "\N{HORIZONTAL ELLIPSIS}"
-# What a check cell holds: a call of a check function, or what one prints (booktie.checks)
-CHECK_CODE = re.compile(r"\b(tie|untied|check_equation|check_numeric|check_property)\(|holds (symbolically|numerically)"
-                        r"|is tied to its check|not tied to its TeX")
 # What LaTeX prints where it wraps a code line too long for the page (Sphinx's \sphinxVerbatim)
 WRAPPED = "\N{RIGHTWARDS ARROW WITH HOOK}"  # a formula in a title: pdftotext gives its symbols in any order
 
@@ -272,7 +270,7 @@ def test_nothing_unresolved_or_left_as_a_python_repr(pdf, text):
 
 def test_the_checks_are_left_out_and_the_marks_kept(html, text, pages):
     assert sum(page.checks for page in html), "the HTML edition has no check cell to leave out"
-    found = CHECK_CODE.search(text)
+    found = CHECK_CALL.search(text) or CHECK_OUTPUT.search(text)
     assert found is None, f"the PDF prints a check: {text[max(found.start() - 80, 0):found.end() + 80]!r}"
     marks = [mark for page in html for mark in page.marks]
     assert marks, "the HTML edition marks no display"

@@ -8,17 +8,17 @@ prose line (counting non-blank lines; a cell tagged ``hide-*`` or ``remove-*`` i
 no code line longer than :data:`MAX_LINE` characters, folded or not, so that nothing scrolls sideways.
 """
 
-import re
 from pathlib import Path
 
 import jupytext
 import pytest
 
+from tests.support.check_cells import CHECK_CALL
+
 ROOT = Path(__file__).resolve().parents[2]
 CHAPTERS = sorted((ROOT / "chapters").glob("*.md"))
 MAX_CODE_PER_PROSE = 0.4
 MAX_LINE = 88
-CHECK_CALL = re.compile(r"\b(tie|untied|check_equation|check_numeric|check_property)\(")
 CHECK_TAGS = {"check", "hide-cell"}
 
 

@@ -6,13 +6,11 @@ cell that calls a check to the tag). What a check prints ("holds numerically", "
 check") must never be read outside a closed fold.
 """
 
-import re
-
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import WebDriverWait
 
-# What the check functions print (booktie.checks), as a reader would read it on the page
-CHECK_OUTPUT = re.compile(r"holds (symbolically|numerically)|is tied to its check|not tied to its TeX")
+from tests.support.check_cells import CHECK_OUTPUT
+
 PAGE_STATE = """
 const article = document.querySelector('article.bd-article');
 const shown = node => node.getClientRects().length > 0 && !node.closest('details:not([open])');

@@ -80,23 +80,23 @@ class LedgerDirective(SphinxDirective):
     """``{equation-ledger}``: the table of every labelled display of the book and how it is checked."""
 
     def run(self):
-        _book_wide_pages(self.env).add(self.env.docname)
+        _ledger_pages(self.env).add(self.env.docname)
         figures = self.config.booktie_mutation_figures
         if figures:
             self.env.note_dependency(str(Path(self.env.srcdir) / figures))
         return [equation_ledger()]
 
 
-def _book_wide_pages(env):
+def _ledger_pages(env):
     """The pages that print the ledger of the whole book."""
-    if not hasattr(env, "booktie_book_wide_pages"):
-        env.booktie_book_wide_pages = set()
-    return env.booktie_book_wide_pages
+    if not hasattr(env, "booktie_ledger_pages"):
+        env.booktie_ledger_pages = set()
+    return env.booktie_ledger_pages
 
 
-def rewrite_book_wide_pages(app, env, added, changed, removed):
+def rewrite_ledger_pages(app, env, added, changed, removed):
     """The pages that print the ledger are written again whenever any page was read again."""
-    return sorted(_book_wide_pages(env)) if added | changed | removed else []
+    return sorted(_ledger_pages(env)) if added | changed | removed else []
 
 
 def _marks(env):
@@ -160,12 +160,12 @@ def check_ties(app, doctree):
 
 def forget_marks(app, env, docname):
     _marks(env).pop(docname, None)
-    _book_wide_pages(env).discard(docname)
+    _ledger_pages(env).discard(docname)
 
 
 def merge_marks(app, env, docnames, other):
     _marks(env).update({d: m for d, m in _marks(other).items() if d in docnames})
-    _book_wide_pages(env).update(d for d in _book_wide_pages(other) if d in docnames)
+    _ledger_pages(env).update(d for d in _ledger_pages(other) if d in docnames)
 
 
 def book_counts(env):
@@ -201,7 +201,7 @@ class FoldChecks(SphinxPostTransform):
 
 
 class LeaveChecksOut(SphinxPostTransform):
-    """The PDF: no check cell; the marks stay, as text."""
+    """The PDF: no check cell; the marks stay, as text (their LaTeX visitor prints no link)."""
 
     default_priority = 190
     formats = ("latex",)
@@ -209,8 +209,6 @@ class LeaveChecksOut(SphinxPostTransform):
     def run(self, **kwargs):
         for cell in _check_cells(self.document).values():
             cell.parent.remove(cell)
-        for mark in self.document.findall(tie_mark):
-            mark["refid"] = None
 
 
 def fill_ledger(app, doctree, docname):
@@ -335,7 +333,7 @@ def setup(app):
     app.add_post_transform(LeaveChecksOut)
     app.connect("env-purge-doc", forget_marks)
     app.connect("env-merge-info", merge_marks)
-    app.connect("env-get-outdated", rewrite_book_wide_pages)
+    app.connect("env-get-outdated", rewrite_ledger_pages)
     app.connect("doctree-resolved", fill_ledger)
-    # env_version: what this extension keeps in the environment (its marks) changed shape at 2
-    return {"env_version": 2, "parallel_read_safe": True, "parallel_write_safe": True}
+    # env_version: what this extension keeps in the environment (its marks) changed at 3
+    return {"env_version": 3, "parallel_read_safe": True, "parallel_write_safe": True}
