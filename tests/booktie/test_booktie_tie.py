@@ -77,6 +77,32 @@ def test_a_record_ties_the_same_display_again_and_rejects_a_typo():
         again.check(r"\sin^2 t - \cos^2 t = 1")
 
 
+def test_the_exact_route_settles_identities_and_no_near_miss():
+    """Exact rational arithmetic at random points: an identity on the unit sphere and the circle is 0 at
+    each; an expression off by a term too small for any float (1e-40 x), or true only for a float's
+    rounding, or true only on the circle of an angle it does not see, is not."""
+    w = sp.Matrix(sp.symbols("w1:4"))
+    a, b = sp.symbols("a b")
+    on_sphere = Tie("demo", [], unit=[w])
+    assert on_sphere.vanishes_exactly((w.T * w)[0] - 1)
+    assert on_sphere.vanishes_exactly(sp.sin(a + b) - sp.sin(a) * sp.cos(b) - sp.cos(a) * sp.sin(b))
+    assert not on_sphere.vanishes_exactly((w.T * w)[0] - 1 + sp.Rational(1, 10**40) * w[0])
+    assert not on_sphere.vanishes_exactly(sp.Float(0.1, 15) * 3 - sp.Rational(3, 10))
+    assert not on_sphere.vanishes_exactly(sp.sin(a / 2) ** 2 + sp.cos(a / 2) ** 2 - 1)  # a/2: two free values
+    assert not Tie("demo", []).vanishes_exactly((w.T * w)[0] - 1)  # no unit vector declared
+
+
+def test_a_display_settled_exactly_says_so_in_its_record_and_mark(capsys):
+    a = sp.Symbol("a")
+    the_tie = Tie("eq-pythagoras", [sp.Integer(1)], {"t": a})
+    assert the_tie.check(r"\sin^2 t + \cos^2 t = 1") == 2
+    data = record(the_tie, r"\sin^2 t + \cos^2 t = 1")
+    assert (data["exact_sides"], data["numeric_sides"]) == (1, 0)  # the side "1" is 1 without arithmetic
+    assert mark_of([data]).text == "checked: exactly at 3 random rational points"
+    with pytest.raises(TieError, match="not what the check derived"):
+        the_tie.check(r"\sin^2 t + \cos^2 t + 10^{-40} t = 1")
+
+
 def test_every_mutant_of_a_display_fails_its_tie_and_every_rewrite_passes():
     tex = "(x + 1)^2 = x^2 + 2x + 1"
     the_tie = Tie("eq-square", [(x + 1) ** 2], {"x": x})

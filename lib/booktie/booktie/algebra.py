@@ -72,6 +72,45 @@ def reduce_trig(expr, angles):
     return reduce_one(sp.sympify(expr))
 
 
+def cancel_trig(expr, angles):
+    """``expr``, a rational function of symbols and of sin and cos of ``angles``, as p/q in lowest terms,
+    p and q reduced modulo sin^2 + cos^2 = 1 for each angle (the rational twin of :func:`reduce_trig`).
+
+    The work is done in sympy's field of rational functions, sin(a) and cos(a) two of its variables,
+    far faster than ``together``, ``expand`` and ``cancel`` on the expression. Works on matrices too.
+
+    >>> a, x = sp.symbols("a x")
+    >>> cancel_trig((sp.sin(a)**2 + sp.cos(a)**2) / (x * sp.sin(a)**2 + x * sp.cos(a)**2 + x), [a])
+    1/(2*x)
+    >>> cancel_trig(sp.sin(a)**3 / (x * sp.sin(a)), [a])  # sin^2 is written 1 - cos^2, as in reduce_trig
+    (1 - cos(a)**2)/x
+    """
+    angles = list(angles)
+    pairs = [(sp.Dummy(f"s_{angle}"), sp.Dummy(f"c_{angle}")) for angle in angles]
+    forward = {}
+    for angle, (s, c) in zip(angles, pairs, strict=True):
+        forward[sp.sin(angle)], forward[sp.cos(angle)] = s, c
+    back = {variable: function for function, variable in forward.items()}
+    trig_variables = [g for pair in pairs for g in pair]
+
+    def cancel_one(entry):
+        entry = sp.sympify(entry)
+        if entry.has(*angles):
+            entry = entry.xreplace({f: sp.expand_trig(f) for f in entry.atoms(sp.sin, sp.cos)}).xreplace(forward)
+        if any(f.has(*angles) for f in entry.atoms(sp.Function)):
+            raise ValueError(f"cancel_trig needs a rational function of sin and cos of {angles}; got {entry}")
+        symbols = sorted(entry.free_symbols - set(trig_variables), key=sp.default_sort_key)
+        field = sp.polys.fields.FracField(symbols + trig_variables, sp.QQ)
+        value = field.from_expr(entry)
+        circles = [field.ring(s) ** 2 + field.ring(c) ** 2 - 1 for s, c in pairs]
+        numerator, denominator = value.numer.rem(circles), value.denom.rem(circles)
+        return (field(numerator) / field(denominator)).as_expr().xreplace(back)
+
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(cancel_one)
+    return cancel_one(expr)
+
+
 # --- series: truncated as they are built -----------------------------------------------------------------------------------
 
 def truncate(expr, var, order):
@@ -86,16 +125,81 @@ def truncate(expr, var, order):
     """
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(lambda e: truncate(e, var, order))
+    expr = sp.sympify(expr)
+    expr = expr.xreplace({f: _taylor_polynomial(f, var, order) for f in expr.atoms(*_TAYLOR)
+                          if f.has(var) and f.args[0].is_polynomial(var) and f.args[0].subs(var, 0) == 0})
+    polynomial = _as_polynomial(expr, var)
+    if polynomial is not None:  # expanded in a sparse polynomial ring, far faster than sympy.expand
+        ring, p, back = polynomial
+        at = ring.gens.index(ring(var))
+        return ring.from_dict({m: c for m, c in p.items() if m[at] <= order}).as_expr().xreplace(back)
     expr = sp.expand(expr)
-    if not expr.is_polynomial(var):
-        expr = sp.expand(expr.xreplace({f: _taylor_polynomial(f, var, order) for f in expr.atoms(*_TAYLOR)
-                                        if f.has(var) and f.args[0].is_polynomial(var) and f.args[0].subs(var, 0) == 0}))
     if expr.is_polynomial(var):
         return sp.Add(*[m for m in sp.Add.make_args(expr) if degree(m, var) <= order])
     return sp.expand(sp.series(expr, var, 0, order + 1).removeO())
 
 
 _TAYLOR = (sp.sin, sp.cos, sp.exp, sp.sinh, sp.cosh)
+
+
+def derivative(expr, var):
+    """d expr / d var (entries of a Matrix too): in a sparse polynomial ring when ``expr`` is a polynomial
+    in ``var`` (far faster than sympy.diff on a large expanded polynomial), else by sympy.diff.
+
+    >>> t, a = sp.symbols("t a")
+    >>> derivative(sp.Matrix([a * t**3 + t, sp.sin(t)]), t)
+    Matrix([
+    [3*a*t**2 + 1],
+    [      cos(t)]])
+    """
+    if isinstance(expr, sp.MatrixBase):
+        return expr.applyfunc(lambda e: derivative(e, var))
+    polynomial = _as_polynomial(sp.sympify(expr), var)
+    if polynomial is None:
+        return sp.diff(expr, var)
+    ring, p, back = polynomial
+    return p.diff(ring(var)).as_expr().xreplace(back)
+
+
+def lowest_degree(expr, var):
+    """The lowest power of ``var`` among the terms of ``expr`` (entries of a Matrix too), a polynomial in
+    ``var`` once expanded; a term that is not a polynomial in ``var`` counts as degree 0; None for 0.
+
+    >>> t, a = sp.symbols("t a")
+    >>> lowest_degree(sp.Matrix([a * t**3 + t**2, 0]), t), lowest_degree(sp.Integer(0), t)
+    (2, None)
+    """
+    entries = list(expr) if isinstance(expr, sp.MatrixBase) else [sp.sympify(expr)]
+    lowest = None
+    for entry in entries:
+        polynomial = _as_polynomial(entry, var)
+        if polynomial is not None:
+            ring, p, _ = polynomial
+            at = ring.gens.index(ring(var))
+            degrees = [m[at] for m in p.keys()]
+        else:
+            degrees = [degree(m, var) if m.is_polynomial(var) else 0 for m in sp.Add.make_args(sp.expand(entry))
+                       if m != 0]
+        if degrees:
+            lowest = min(degrees) if lowest is None else min(lowest, *degrees)
+    return lowest
+
+
+def _as_polynomial(expr, var):
+    """(ring, element, back): ``expr`` as a polynomial with rational coefficients in ``var``, its symbols and
+    its function values free of ``var`` (each a variable of the ring, ``back`` mapping them to what they
+    stand for), or None when it is not one (a sin of ``var``, a 1/var, a float)."""
+    if expr.has(sp.Float):  # kept as floats, as sympy.expand keeps them
+        return None
+    constants = sorted((f for f in expr.atoms(sp.Function) if not f.has(var)), key=sp.default_sort_key)
+    back = {sp.Dummy(): f for f in constants}
+    expr = expr.xreplace({f: d for d, f in back.items()})
+    symbols = sorted(expr.free_symbols | {var}, key=sp.default_sort_key)
+    ring = sp.polys.rings.PolyRing(symbols, sp.QQ)
+    try:
+        return ring, ring.from_expr(expr), back
+    except (sp.polys.polyerrors.CoercionFailed, ValueError, TypeError):
+        return None
 
 
 def degree(monomial, var):

@@ -32,7 +32,7 @@ from itertools import pairwise
 import sympy as sp
 from sympy.matrices.utilities import dotprodsimp
 
-from .algebra import degree, truncate
+from .algebra import derivative, lowest_degree, truncate
 from .syntax import (
     Factor,
     Frac,
@@ -337,7 +337,7 @@ def _sum(node, rd):
         if sign == "-":
             value = -value
         if rd.series:
-            degrees.append(_lowest_degree(value, rd.series[0]))
+            degrees.append(lowest_degree(value, rd.series[0]))
         total = _add(total, value)
     if continued:
         if not rd.series:
@@ -364,20 +364,6 @@ def _check_continuation(signs, dots_sign):
     if dots_sign != expected:
         raise NotationError(f"the sign before \\cdots ({dots_sign}) breaks the pattern of the terms shown "
                             f"({' '.join(signs)}): it should be {expected}")
-
-
-def _lowest_degree(value, var):
-    """The lowest power of ``var`` in a polynomial value (None for zero)."""
-    entries = list(value) if _is_matrix(value) else [value]
-    lowest = None
-    for entry in entries:
-        entry = sp.expand(entry)
-        if entry == 0:
-            continue
-        for monomial in sp.Add.make_args(entry):
-            d = degree(monomial, var) if monomial.is_polynomial(var) else 0
-            lowest = d if lowest is None else min(lowest, d)
-    return lowest
 
 
 def _term(term, rd):
@@ -601,7 +587,7 @@ def _derivative(frac, factor, rest, rd):
     value = _rest(rest, inner)
     if inner.truncation.value is not None:
         rd.truncate_at(inner.truncation.value - 1)
-    return _posts(sp.diff(value, var), factor.posts, rd)
+    return _posts(derivative(value, var), factor.posts, rd)
 
 
 # --- functions --------------------------------------------------------------------------------
@@ -746,10 +732,10 @@ def _inverse(matrix, rd):
             first = at_zero.inv()
             step = -first * (matrix - at_zero)
             term, total = sp.eye(matrix.rows), sp.eye(matrix.rows)
-            for _ in range(order):
-                term = (term * step).applyfunc(sp.expand)
+            for _ in range(order):  # truncated as it is built: the powers above the order are never needed
+                term = truncate(term * step, var, order)
                 total += term
-            return (total * first).applyfunc(lambda e: truncate(e, var, order))
+            return truncate(total * first, var, order)
     if matrix.rows > 3:
         return matrix.inv()
     cofactors, det = _cofactors_and_determinant(matrix)
@@ -883,12 +869,12 @@ def _lookup_name(name, rd):
 
 def _time_derivative(value, name, rd):
     if isinstance(value, Fn):
-        return Fn(sp.diff(value.expr, value.var), value.var)
+        return Fn(derivative(value.expr, value.var), value.var)
     if rd.time is None:
         raise NotationError(f"{name.key}: \\dot needs time=... in the check (or bind {name.key} itself)")
     if isinstance(value, (list, tuple)):
-        return [sp.diff(v, rd.time) for v in value]
-    return sp.diff(value, rd.time)
+        return [derivative(v, rd.time) for v in value]
+    return derivative(value, rd.time)
 
 
 def _subscript_parts(subscript):

@@ -53,7 +53,7 @@ def record(tie_, tex):
         "series": [encode(tie_.series[0]), tie_.series[1]] if tie_.series else None,
         "derived_series": tie_.derived_series, "dim": tie_.dim, "decimals": tie_.decimals,
         "domain": [[encode(k), encode(lo), encode(hi)] for k, (lo, hi) in tie_.domain.items()],
-        "numeric_sides": tie_.numeric_sides,
+        "numeric_sides": tie_.numeric_sides, "exact_sides": tie_.exact_sides,
     }
 
 

@@ -75,15 +75,9 @@ def _directive_body(content):
 
 
 def chapter_equations(path):
-    """The display equations of one MyST notebook (markdown cells only)."""
-    import jupytext
-
-    notebook = jupytext.read(path)
-    equations = []
-    for cell in notebook.cells:
-        if cell.cell_type == "markdown":
-            equations.extend(display_equations(cell.source, Path(path).name))
-    return equations
+    """The display equations of one MyST notebook, with their lines in its file: the file read as MyST
+    markdown, whose code cells (```{code-cell}``` fences) hold none."""
+    return display_equations(Path(path).read_text(encoding="utf-8"), Path(path).name)
 
 
 @lru_cache(maxsize=64)

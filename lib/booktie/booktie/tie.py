@@ -40,6 +40,12 @@ from .syntax import TexError, parse_equation
 PROBE_DIGITS = 30
 #: How many random points of a declared domain settle a side that sympy cannot (to 25 digits).
 DOMAIN_PROBES = 16
+#: How many random points of exact rational coordinates settle a side (:meth:`Tie.vanishes_exactly`), and how
+#: many values each coordinate is drawn from. A difference that is not identically 0, a rational function
+#: whose numerator has degree D at most, vanishes at one such point with probability at most D / EXACT_GRID
+#: (the Schwartz-Zippel lemma); at three independent points, for D = 100, below 3e-16.
+EXACT_POINTS = 3
+EXACT_GRID = 2**24
 
 
 # --- the comparison ---------------------------------------------------------------------------
@@ -78,6 +84,8 @@ class Tie:
     decimals: int = None
     domain: dict = field(default_factory=dict)
     numeric_sides: int = 0
+    exact_sides: int = 0
+    _settled: set = field(default_factory=set, repr=False, compare=False)
     _numeric_cache: dict = field(default_factory=dict, repr=False, compare=False)
 
     # -- reading the TeX
@@ -137,9 +145,11 @@ class Tie:
     def residue(self, expr, order):
         """0 if ``expr`` vanishes under the tie's assumptions (up to ``order`` in the series), else what is left.
 
-        A numeric probe at a random point that meets the assumptions comes first: where it is not
-        0 the expressions differ, and the reduction is skipped. Otherwise the numerator is brought to
-        normal form (modulo sin^2 + cos^2 = 1 and |w|^2 = 1 where declared) and must be exactly 0.
+        First, exact rational arithmetic at random points (:meth:`vanishes_exactly`): 0 at each, and
+        ``expr`` is 0. Failing that, a numeric probe at a random point that meets the assumptions:
+        where it is not 0 the expressions differ, and the reduction is skipped. Otherwise the numerator
+        is brought to normal form (modulo sin^2 + cos^2 = 1 and |w|^2 = 1 where declared) and must be
+        exactly 0.
         """
         if self.decimals is not None:  # half a unit of the last decimal shown, and slack far above 30-digit rounding
             value = complex(sp.N(expr, PROBE_DIGITS))
@@ -147,6 +157,9 @@ class Tie:
         if order is not None:
             expr = algebra.truncate(expr, self.series[0], order)
         if expr == 0:
+            return 0
+        if self.vanishes_exactly(expr):
+            self._settled.add("exact")
             return 0
         probe = self.probe(expr)
         if probe is not None and abs(probe) > 1e-15:
@@ -159,7 +172,7 @@ class Tie:
         if sp.count_ops(reduced) <= 2000 and sp.simplify(reduced) == 0:
             return 0
         if self.domain and self.vanishes_in_domain(expr):
-            self.numeric_sides += 1
+            self._settled.add("domain")
             return 0
         return reduced
 
@@ -179,6 +192,50 @@ class Tie:
             except (sp.PolynomialError, sp.GeneratorsNeeded, ValueError):
                 pass
         return sp.expand(numerator)
+
+    def vanishes_exactly(self, expr, points=EXACT_POINTS):
+        """Whether ``expr`` is exactly 0, in rational arithmetic, at ``points`` random points that meet the
+        assumptions: each unit vector on its sphere and (cos a, sin a) on the circle for each symbol a in
+        the argument of a sin or cos (which holds for every a, declared in ``trig`` or not), by their
+        rational parametrizations; a symbol with a domain inside it; every other symbol, and
+        every other function value or derivative (``sin`` of an undeclared angle, ``f(t)``, ``f'(t)``,
+        ``sqrt(x)``), an independent rational. Treating those as independent asks more of ``expr``, so a
+        0 at every point shows that ``expr`` vanishes identically, except with the probability that
+        :data:`EXACT_POINTS` bounds. False when some point gives anything but an exact 0 (this decides
+        nothing: the reduction comes next).
+
+        >>> a, b = sp.symbols("a b")
+        >>> Tie("demo", [], trig=[a]).vanishes_exactly(sp.sin(2 * a) - 2 * sp.sin(a) * sp.cos(a) + sp.cos(a)**2 + sp.sin(a)**2 - 1)
+        True
+        >>> Tie("demo", [], trig=[a]).vanishes_exactly(sp.sin(a)**2 + sp.cos(a)**2 - 1 + b / (b + 1) - 1 + 1 / (b + 1))
+        True
+        >>> Tie("demo", []).vanishes_exactly(sp.sin(a)**2 + sp.cos(a)**2 - 1 + sp.sin(b / 2))  # sin(b/2): a variable
+        False
+        """
+        angles = sorted({a for f in expr.atoms(sp.sin, sp.cos) for a in f.args[0].free_symbols}, key=sp.default_sort_key)
+        if angles:
+            expr = expr.xreplace({f: sp.expand_trig(f) for f in expr.atoms(sp.sin, sp.cos) if f.has(*angles)})
+        for seed in range(1, points + 1):
+            rng = random.Random(seed)
+            point = {}
+            for w in self.unit:
+                if expr.has(*w):
+                    point.update(zip(w, _on_sphere(len(w), rng), strict=True))
+            for angle in angles:
+                t = _rational(rng, -1, 1)
+                point[sp.cos(angle)], point[sp.sin(angle)] = (1 - t * t) / (1 + t * t), 2 * t / (1 + t * t)
+            value = expr.xreplace(point)
+            free = [f for f in value.atoms(sp.Function, sp.Derivative, sp.Integral, sp.Subs)
+                    if not isinstance(f, sp.Integral)] + [p for p in value.atoms(sp.Pow) if not p.exp.is_Integer]
+            value = value.xreplace({f: _rational(rng, 0.3, 1.3) for f in sorted(free, key=sp.default_sort_key)})
+            if value.has(sp.Integral):
+                return False
+            symbols = sorted(value.free_symbols, key=sp.default_sort_key)
+            value = value.xreplace({s: (_rational(rng, *self.domain[s]) if s in self.domain else _rational(rng, 0.3, 1.3))
+                                    for s in symbols})
+            if value != 0:
+                return False
+        return True
 
     def vanishes_in_domain(self, expr, points=DOMAIN_PROBES):
         """Whether ``expr`` is 0 to 25 digits at random points of the declared domain (for what sympy
@@ -285,7 +342,7 @@ class Tie:
             equation = parse_equation(tex)
         except TexError as exc:
             raise TieError(f"{self.label}: the displayed TeX cannot be read: {exc}\n  displayed: {tex}") from None
-        sides, self.numeric_sides = 0, 0
+        sides, self.numeric_sides, self.exact_sides = 0, 0, 0
         for k, chain, index, derived in self.instances(equation):
             for s, side in enumerate(chain.sides):
                 where = f"relation {k + 1}, side {s + 1}" + (f", {_index_text(index)}" if index else "")
@@ -293,10 +350,13 @@ class Tie:
                     value, order = self.side_value(side, index)
                 except (NotationError, TexError) as exc:
                     raise TieError(f"{self.label} ({where}): {exc}\n  displayed: {tex[side.start:side.end]}") from None
+                self._settled = set()
                 mismatch = self.difference(value, derived, order)
                 if mismatch is not None:
                     raise TieError(self.message(tex, side, where, value, derived, mismatch, order))
                 sides += 1
+                self.exact_sides += "exact" in self._settled
+                self.numeric_sides += "domain" in self._settled
         return sides
 
     def message(self, tex, side, where, value, derived, mismatch, order):
@@ -317,6 +377,19 @@ class Tie:
             what = "" if not assumptions else f" (reduced with {'; '.join(assumptions)})"
             lines.append(f"  entry {entry} of displayed - derived is {_short(residue)}, not 0{what}")
         return "\n".join(lines)
+
+
+def _rational(rng, low, high):
+    """A rational drawn from EXACT_GRID + 1 evenly spaced values between ``low`` and ``high`` (numbers)."""
+    low, high = sp.Rational(float(low)), sp.Rational(float(high))
+    return low + (high - low) * sp.Rational(rng.randint(0, EXACT_GRID), EXACT_GRID)
+
+
+def _on_sphere(n, rng):
+    """A random point with rational coordinates on the unit sphere in R^n (inverse stereographic projection)."""
+    a = [_rational(rng, -1, 1) for _ in range(n - 1)]
+    square = sum(x * x for x in a)
+    return [2 * x / (1 + square) for x in a] + [(1 - square) / (1 + square)]
 
 
 def _atoms(expr):

@@ -6,6 +6,7 @@ eq-expm-series (the truncated series), eq-rodrigues. The book's notation reads i
 """
 
 import sympy as sp
+from sympy.polys.matrices import DomainMatrix
 
 
 def vector(name, real=True):
@@ -95,7 +96,8 @@ def expm_series(A, n_terms, t=1):
     """The truncated series I + At + (At)^2/2! + ... + (At)^(n-1)/(n-1)!, symbolically (book eq. eq-expm-series).
 
     The symbolic twin of :func:`rigidbody.expm_series`; ``n_terms`` counts the terms kept, and the
-    entries are expanded polynomials in the entries of A and in t.
+    entries are expanded polynomials in the entries of A and in t (multiplied as polynomials, in
+    sympy's sparse polynomial rings, when the entries of A t are polynomials).
 
     >>> a, t = sp.symbols("a t")
     >>> expm_series(sp.Matrix([[a]]), 3, t)
@@ -110,9 +112,14 @@ def expm_series(A, n_terms, t=1):
         raise ValueError(f"A must be square; got shape {A.shape}")
     if isinstance(n_terms, bool) or not isinstance(n_terms, int) or n_terms < 1:
         raise ValueError(f"n_terms must be a whole number >= 1; got {n_terms!r}")
-    term = sp.eye(A.rows)
-    total = term
+    At = DomainMatrix.from_Matrix(A * t)
+    if At.domain.is_PolynomialRing and At.domain.dom in (sp.ZZ, sp.QQ):
+        domain = sp.QQ[At.domain.symbols]  # rational coefficients: room for the 1/k
+    else:  # numbers, or entries beyond polynomials (sqrt 2, floats): plain sympy arithmetic, expanded at the end
+        domain = sp.QQ if At.domain in (sp.ZZ, sp.QQ) else sp.EXRAW
+    At = At.convert_to(domain)
+    term = total = DomainMatrix.eye(A.rows, domain)
     for k in range(1, n_terms):
-        term = (term * A * t / k).applyfunc(sp.expand)
+        term = term * At * domain.convert(sp.Rational(1, k))
         total = total + term
-    return total
+    return total.to_Matrix().applyfunc(sp.expand) if domain == sp.EXRAW else total.to_Matrix()
