@@ -130,8 +130,11 @@ lint: setup
 check: lint
 	$(BIN)/python -m pytest -m unit -q
 
+# Every tier, on every core (at most 4): pytest-xdist, the tests of a file on one worker, in order
+TEST_WORKERS ?= $(shell n=$$(nproc 2>/dev/null || echo 2); test $$n -gt 4 && n=4; echo $$n)
+
 test: lint latex book browser axe poppler sandbox lab-setup
-	$(BIN)/python -m pytest --durations=10
+	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --durations=10
 
 # The numeric tests again under other floating-point environments (tests/fp_environments.py)
 test-fp: setup

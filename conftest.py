@@ -18,6 +18,7 @@ from unittest import mock
 
 import jupytext
 import nbval.plugin
+import pytest
 from nbval.plugin import IPyNbFile
 
 ROOT = Path(__file__).parent
@@ -83,6 +84,13 @@ def pytest_collection_modifyitems(items):
             item.add_marker(tier_of(Path(item.fspath)))
 
 
+@pytest.fixture
+def summary(request):
+    """summary(line): a figure of this test for the run's summary (printed by :func:`pytest_terminal_summary`,
+    under ``pytest -n`` too, where a worker's own output is not shown)."""
+    return lambda line, section="figures of this run": request.node.user_properties.append((section, line))
+
+
 def pytest_collect_file(file_path, parent):
     folder = file_path.parent
     if folder == ROOT / "chapters" and file_path.suffix == ".md":
@@ -99,8 +107,19 @@ DURATIONS_RECORD = ROOT / "_build" / "test-durations.md"
 
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
-    """After a run given --durations (``make test``): its ten slowest tests, setup, call and teardown
-    added up, as a markdown table in :data:`DURATIONS_RECORD`, headed by when the run ended and what it ran."""
+    """The figures the tests gave (:func:`summary`), by section; then, after a run given --durations
+    (``make test``), its ten slowest tests, setup, call and teardown added up, as a markdown table in
+    :data:`DURATIONS_RECORD`, headed by when the run ended and what it ran."""
+    sections = {}
+    for reports in terminalreporter.stats.values():
+        for report in reports:
+            if getattr(report, "when", None) == "call":
+                for section, line in getattr(report, "user_properties", ()):
+                    sections.setdefault(section, []).append((report.nodeid, line))
+    for section, lines in sorted(sections.items()):
+        terminalreporter.section(section)
+        for _, line in sorted(lines):
+            terminalreporter.line(line)
     if not config.getoption("durations", None):
         return
     import datetime

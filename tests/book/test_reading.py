@@ -45,10 +45,9 @@ def reading_figures(notebook):
 
 
 @pytest.mark.parametrize("chapter", CHAPTERS, ids=lambda p: p.stem)
-def test_chapter_reads_as_a_textbook(chapter, capsys):
+def test_chapter_reads_as_a_textbook(chapter, summary):
     prose, shown, too_long, unfolded = reading_figures(jupytext.read(chapter))
-    with capsys.disabled():
-        print(f"\n{chapter.stem}: {shown} visible code lines per {prose} prose lines = {shown / prose:.2f}")
+    summary(f"{chapter.stem}: {shown} visible code lines per {prose} prose lines = {shown / prose:.2f}")
     assert not unfolded, f"code cells {unfolded} call a check but are not tagged {sorted(CHECK_TAGS)}"
     assert not too_long, f"code lines over {MAX_LINE} characters: " + "; ".join(f"cell {n}: {line[:60]}..."
                                                                              for n, line in too_long[:5])

@@ -78,7 +78,7 @@ def allowlist():
     return {(e["label"], e["mutant"]): e["reason"] for e in entries}
 
 
-def test_every_mutant_of_a_tied_equation_is_caught(capsys):
+def test_every_mutant_of_a_tied_equation_is_caught(summary):
     survivors, kinds, caught, total = [], Counter(), Counter(), 0
     for label, outcomes, _ in results():
         for mutant_id, kind, outcome in outcomes:
@@ -91,12 +91,12 @@ def test_every_mutant_of_a_tied_equation_is_caught(capsys):
     allowed = allowlist()
     unexplained = [s for s in survivors if s not in allowed]
     stale = [key for key in allowed if key not in survivors]
-    with capsys.disabled():
-        by_kind = ", ".join(f"{k} {caught[k]}/{kinds[k]}" for k in sorted(kinds))
-        print(f"\nmutation test of the book: caught {sum(caught.values())} / mutants {total} ({by_kind}); "
-              f"{len(survivors)} survived, {len(survivors) - len(unexplained)} of them allow-listed as equivalent")
-        for label, mutant_id in survivors:
-            print(f"  survived: {label}: {mutant_id}" + (f"  [allowed: {allowed[label, mutant_id]}]" if (label, mutant_id) in allowed else ""))
+    by_kind = ", ".join(f"{k} {caught[k]}/{kinds[k]}" for k in sorted(kinds))
+    summary(f"mutation test of the book: caught {sum(caught.values())} / mutants {total} ({by_kind}); "
+            f"{len(survivors)} survived, {len(survivors) - len(unexplained)} of them allow-listed as equivalent")
+    for label, mutant_id in survivors:
+        summary(f"  survived: {label}: {mutant_id}" + (f"  [allowed: {allowed[label, mutant_id]}]"
+                                                      if (label, mutant_id) in allowed else ""))
     assert total > 0
     assert not unexplained, "mutants that no tie catches (fix the tie, or explain an equivalent mutant in " \
         f"{ALLOWLIST.name}):\n" + "\n".join(f"{label}: {m}" for label, m in unexplained)
@@ -112,15 +112,14 @@ def test_every_mutant_of_a_tied_equation_is_caught(capsys):
                                 f"{FIGURES.name} is written anew; commit it and build the book again")
 
 
-def test_rewrites_that_keep_the_meaning_still_tie(capsys):
+def test_rewrites_that_keep_the_meaning_still_tie(summary):
     failures, count = [], 0
     for label, _, rewritten in results():
         for rewrite_id, tex, error in rewritten:
             count += 1
             if error is not None:
                 failures.append(f"{label}: {rewrite_id}\n  {tex}\n  {error}")
-    with capsys.disabled():
-        print(f"\nmeaning-keeping rewrites: {count - len(failures)} / {count} still tie")
+    summary(f"meaning-keeping rewrites: {count - len(failures)} / {count} still tie")
     assert count > 0
     assert not failures, "rewrites that keep the meaning but fail the tie (a tie must compare meaning):\n" + "\n\n".join(failures)
 

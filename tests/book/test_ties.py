@@ -48,11 +48,10 @@ def coverage():
     return problems, tied, untied, len(equations), numeric
 
 
-def test_every_display_equation_is_tied_or_declared_untied(capsys):
+def test_every_display_equation_is_tied_or_declared_untied(summary):
     problems, tied, untied, total, numeric = coverage()
-    with capsys.disabled():
-        print(f"\nequation ties: tied {tied} / untied {untied} / total {total} ({tied / max(total, 1):.0%} tied; "
-              f"{numeric} of the tied have a side settled numerically in a declared domain) in {len(CHAPTERS)} chapters")
+    summary(f"equation ties: tied {tied} / untied {untied} / total {total} ({tied / max(total, 1):.0%} tied; "
+            f"{numeric} of the tied have a side settled numerically in a declared domain) in {len(CHAPTERS)} chapters")
     assert total > 0, "no display equations found: the scanner or the chapters are broken"
     assert not problems, "\n".join(problems)
     assert tied / total >= MIN_TIED, f"only {tied} of {total} display equations are tied (at least {MIN_TIED:.0%} must be)"

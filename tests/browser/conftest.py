@@ -318,28 +318,6 @@ def axe(driver, axe_source):
     return audit
 
 
-# Violations below "serious" that the axe-core audit found: (page, theme, violation), listed at the end.
-ACCESSIBILITY_NOTES = []
-
-
-@pytest.fixture(scope="session")
-def accessibility_notes():
-    """The list in which the audit leaves its findings below "serious" for the run's summary."""
-    return ACCESSIBILITY_NOTES
-
-
-def pytest_terminal_summary(terminalreporter):
-    """List what the accessibility audit found below "serious" (those fail the test themselves)."""
-    if not ACCESSIBILITY_NOTES and not terminalreporter.stats.get("passed"):
-        return
-    terminalreporter.section("accessibility: axe-core findings below 'serious'")
-    if not ACCESSIBILITY_NOTES:
-        terminalreporter.line("none")
-    for page, theme, violation in ACCESSIBILITY_NOTES:
-        terminalreporter.line(f"{page} ({theme}): {violation['impact']} {violation['id']}: {violation['help']} "
-                              f"({violation['count']} elements, e.g. {violation['targets'][:2]})")
-
-
 def pytest_generate_tests(metafunc):
     """`page` runs a test on every page of the table of contents, `chapter` on every chapter."""
     if "page" in metafunc.fixturenames:

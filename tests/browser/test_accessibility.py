@@ -42,10 +42,13 @@ return {
 };
 """
 @pytest.mark.parametrize("theme", ["light", "dark"])
-def test_axe_finds_no_serious_violation(themed, axe, accessibility_notes, page, theme):
+def test_axe_finds_no_serious_violation(themed, axe, summary, page, theme):
     themed(page, theme)
     violations = axe()
-    accessibility_notes.extend((page, theme, v) for v in violations if v["impact"] not in BLOCKING)
+    for v in violations:  # those below "serious" are listed in the run's summary
+        if v["impact"] not in BLOCKING:
+            summary(f"{page} ({theme}): {v['impact']} {v['id']}: {v['help']} ({v['count']} elements, e.g. {v['targets'][:2]})",
+                    section="accessibility: axe-core findings below 'serious'")
     blocking = [f"{v['impact']} {v['id']} ({v['help']}): {v['count']} elements, e.g. {v['targets']}"
                 for v in violations if v["impact"] in BLOCKING]
     assert blocking == [], f"{page} ({theme} theme): axe-core violations"
