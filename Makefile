@@ -133,8 +133,11 @@ check: lint
 # Every tier, on every core (at most 4): pytest-xdist, the tests of a file on one worker, in order
 TEST_WORKERS ?= $(shell n=$$(nproc 2>/dev/null || echo 2); test $$n -gt 4 && n=4; echo $$n)
 
+# when this make started (seconds since the epoch): the tests' record gives make test's whole wall time
+MAKE_STARTED := $(shell date +%s)
+
 test: lint latex book browser axe poppler sandbox lab-setup
-	$(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --durations=10
+	MAKE_STARTED=$(MAKE_STARTED) $(BIN)/python -m pytest -n $(TEST_WORKERS) --dist loadfile --durations=10
 
 # The numeric tests again under other floating-point environments (tests/fp_environments.py)
 test-fp: setup
@@ -145,8 +148,9 @@ test-fp: setup
 test-pythons: setup
 	$(BIN)/python -m tests.python_versions $(PYTHONS)
 
+# every benchmark, or those BENCH names (BENCH="bench_build bench_rigidbody"): their sections of bench/RESULTS.md
 bench: setup mathjax latex poppler sandbox
-	$(BIN)/python -m bench
+	$(BIN)/python -m bench $(BENCH)
 
 exercises: setup
 	$(BIN)/python -m grading generate

@@ -123,7 +123,9 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
     if not config.getoption("durations", None):
         return
     import datetime
+    import os
     import subprocess
+    import time
 
     phases = {}
     for reports in terminalreporter.stats.values():
@@ -136,9 +138,11 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
     start = getattr(terminalreporter, "_session_start", None)  # pytest's own clock (a private attribute)
     took = f" in {start.elapsed().seconds:.0f} s" if hasattr(start, "elapsed") else ""
     commit = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    started = os.environ.get("MAKE_STARTED", "")  # set by make test: its whole run, the set-up and the build included
+    make = f" `make test` took {time.time() - int(started):.0f} s from its start." if started.isdigit() else ""
     lines = [f"Test run of {datetime.datetime.now(datetime.UTC):%Y-%m-%d %H:%M} UTC (its end), commit {commit or 'unknown'}:"
              f" `pytest {' '.join(config.invocation_params.args)}`, {counts or 'no test'}{took}"
-             f" (exit status {int(exitstatus)}).", "",
+             f" (exit status {int(exitstatus)}).{make}", "",
              "| test | total (s) | setup (s) | call (s) | teardown (s) |", "| --- | --- | --- | --- | --- |"]
     lines += [f"| `{nodeid}` | {sum(times.values()):.2f} | " + " | ".join(f"{times[when]:.2f}" if when in times else "-"
                                                                    for when in ("setup", "call", "teardown")) + " |"

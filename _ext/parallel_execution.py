@@ -57,6 +57,16 @@ def uncached_notebooks(env, docnames, cache):
             yield path, notebook, reader.read_fmt
 
 
+def expected_seconds(cache, path, notebook):
+    """How long ``notebook`` should take: its last execution's seconds in the cache (an earlier version of
+    it), else, for a notebook never executed here, the length of its code, 1 s per 1000 characters."""
+    earlier = sorted((record.created, record.data["execution_seconds"]) for record in cache.list_cache_records()
+                     if record.uri == str(path) and record.data.get("execution_seconds") is not None)
+    if earlier:
+        return earlier[-1][1]
+    return sum(len(cell.source) for cell in notebook.cells if cell.cell_type == "code") / 1000
+
+
 def execute_in_parallel(app, env, docnames):
     config = env.mystnb_config
     workers = os.cpu_count() or 1
@@ -69,6 +79,8 @@ def execute_in_parallel(app, env, docnames):
     todo = list(uncached_notebooks(env, docnames, cache))
     if len(todo) < 2:
         return
+    # the longest first, so that the cores stay busy to the end (longest-processing-time-first scheduling)
+    todo.sort(key=lambda item: expected_seconds(cache, *item[:2]), reverse=True)
     logger.info(f"executing {len(todo)} notebooks, {min(workers, len(todo))} at a time")
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=min(workers, len(todo)), mp_context=context) as pool:

@@ -6,6 +6,7 @@ cell that calls a check to the tag). What a check prints ("holds numerically", "
 check") must never be read outside a closed fold.
 """
 
+from selenium.common.exceptions import TimeoutException
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import WebDriverWait
 
@@ -54,6 +55,10 @@ def test_a_mark_opens_its_check(visit, driver, site, chapter):
     WebDriverWait(driver, 10).until(lambda _: fold.get_attribute("open") is not None)
     code = fold.find_element(By.CSS_SELECTOR, ".cell_input pre")
     output = fold.find_element(By.CSS_SELECTOR, ".cell_output")
+    try:  # laid out once the browser gets to it: a busy machine (MathJax typesetting the page) takes seconds
+        WebDriverWait(driver, 30).until(lambda _: code.is_displayed())
+    except TimeoutException:
+        pass  # the assertion below says what is missing
     assert code.is_displayed() and code.text.strip(), f"{chapter}: the opened check {target} shows no code"
     assert output.is_displayed() and CHECK_OUTPUT.search(output.text), \
         f"{chapter}: the opened check {target} shows no check output: {output.text[:200]!r}"
