@@ -108,8 +108,8 @@ DURATIONS_RECORD = ROOT / "_build" / "test-durations.md"
 
 def pytest_terminal_summary(terminalreporter, exitstatus, config):
     """The figures the tests gave (:func:`summary`), by section; then, after a run given --durations
-    (``make test``), its ten slowest tests, setup, call and teardown added up, as a markdown table in
-    :data:`DURATIONS_RECORD`, headed by when the run ended and what it ran."""
+    (``make test``), its ten slowest tests, setup, call and teardown added up, and its ten slowest
+    files, as markdown tables in :data:`DURATIONS_RECORD`, headed by when the run ended and what it ran."""
     sections = {}
     for reports in terminalreporter.stats.values():
         for report in reports:
@@ -147,5 +147,10 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
     lines += [f"| `{nodeid}` | {sum(times.values()):.2f} | " + " | ".join(f"{times[when]:.2f}" if when in times else "-"
                                                                    for when in ("setup", "call", "teardown")) + " |"
               for nodeid, times in slowest]
+    files = {}  # under pytest -n, a file's tests run on one worker: the longest file bounds the run
+    for nodeid, times in phases.items():
+        files[nodeid.split("::")[0]] = files.get(nodeid.split("::")[0], 0.0) + sum(times.values())
+    lines += ["", "The ten slowest files (their tests' times added up):", "", "| file | total (s) |", "| --- | --- |"]
+    lines += [f"| `{name}` | {total:.1f} |" for name, total in sorted(files.items(), key=lambda item: -item[1])[:10]]
     DURATIONS_RECORD.parent.mkdir(exist_ok=True)
     DURATIONS_RECORD.write_text("\n".join(lines) + "\n", encoding="utf-8")
