@@ -5,6 +5,7 @@ decide it, and is slow on the expressions a book's checks build).
 """
 
 import sympy as sp
+from sympy.polys.matrices import DomainMatrix
 
 
 def reduce_unit(expr, w):
@@ -109,6 +110,29 @@ def cancel_trig(expr, angles):
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(cancel_one)
     return cancel_one(expr)
+
+
+def inverse_trig(matrix, angles):
+    """The inverse of a square matrix of rational functions of symbols and of sin and cos of ``angles``,
+    computed in sympy's field of such functions (a DomainMatrix; sin(a) and cos(a) two of its variables),
+    each entry then written as :func:`cancel_trig` writes it. Far faster than adj(M) / det(M) on the
+    expressions.
+
+    >>> a = sp.Symbol("a")
+    >>> inverse_trig(sp.Matrix([[sp.cos(a), -sp.sin(a)], [sp.sin(a), sp.cos(a)]]), [a])
+    Matrix([
+    [ cos(a), sin(a)],
+    [-sin(a), cos(a)]])
+    """
+    angles = list(angles)
+    forward = {}
+    for angle in angles:
+        forward[sp.sin(angle)], forward[sp.cos(angle)] = sp.Dummy(f"s_{angle}"), sp.Dummy(f"c_{angle}")
+    back = {variable: function for function, variable in forward.items()}
+    matrix = sp.Matrix(matrix).applyfunc(
+        lambda e: sp.sympify(e).xreplace({f: sp.expand_trig(f) for f in sp.sympify(e).atoms(sp.sin, sp.cos)}))
+    inverse = DomainMatrix.from_Matrix(matrix.xreplace(forward)).to_field().inv().to_Matrix()
+    return cancel_trig(inverse.xreplace(back), angles)
 
 
 # --- series: truncated as they are built -----------------------------------------------------------------------------------
