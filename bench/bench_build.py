@@ -90,8 +90,9 @@ def edit(path, prose):
         paragraph_end = text.index("\n\n", text.index("\n\n", heading + 1) + 2)
         text = text[:paragraph_end] + " (This sentence was added by the benchmark.)" + text[paragraph_end:]
     else:
-        fence = text.index("```{code-cell}")
-        body = text.index("\n", fence) + 1
+        body = text.index("\n", text.index("```{code-cell}")) + 1
+        while text.startswith(":", body):  # past the cell's options (:tags: ...)
+            body = text.index("\n", body) + 1
         text = text[:body] + "# a comment added by the benchmark\n" + text[body:]
     path.write_text(text, encoding="utf-8")
 
