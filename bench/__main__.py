@@ -43,15 +43,22 @@ def run(name):
             f"_This section: {wall:.0f} s, load average {load:.1f} at its start and {os.getloadavg()[0]:.1f} at its end._"), ok
 
 
-def kept_sections():
-    """{module name: its section} of bench/RESULTS.md as it stands (the sections a partial run keeps)."""
-    if not RESULTS.exists():
-        return {}
+def kept_sections(text=None):
+    """{module name: its section} of bench/RESULTS.md as it stands (``text``: that file's text), the sections a partial
+    run keeps. A section written before sections carried their own run's header gets the file's header, which was its run's."""
+    if text is None:
+        if not RESULTS.exists():
+            return {}
+        text = RESULTS.read_text(encoding="utf-8")
+    preamble, *parts = text.split("\n## ")
+    header = "\n".join(line for line in preamble.splitlines() if line.startswith("- ") and "the whole run" not in line)
     found = {}
-    for part in RESULTS.read_text(encoding="utf-8").split("\n## ")[1:]:
+    for part in parts:
         name = re.search(r"\(`bench/(bench_\w+)\.py`\)", part.splitlines()[0])
         if name:
-            found[name.group(1)] = "## " + part.strip()
+            title, _, body = part.strip().partition("\n\n")
+            found[name.group(1)] = f"## {title}\n\n{body}" if "\n- date:" in f"\n{body}" or not header else \
+                f"## {title}\n\n{header}\n\n{body}"
     return found
 
 
