@@ -120,7 +120,7 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config):
         terminalreporter.section(section)
         for _, line in sorted(lines):
             terminalreporter.line(line)
-    if not config.getoption("durations", None):
+    if not config.getoption("durations", None) or hasattr(config, "workerinput"):  # an xdist worker: its share alone
         return
     import datetime
     import os
