@@ -31,6 +31,16 @@ def reduce_unit(expr, w):
     return remainder
 
 
+def _trig_variables(angles):
+    """(pairs, forward, back) for ``angles``: a pair of variables (s, c) per angle, the map sin(a) -> s,
+    cos(a) -> c, and its inverse."""
+    pairs = [(sp.Dummy(f"s_{angle}"), sp.Dummy(f"c_{angle}")) for angle in angles]
+    forward = {}
+    for angle, (s, c) in zip(angles, pairs, strict=True):
+        forward[sp.sin(angle)], forward[sp.cos(angle)] = s, c
+    return pairs, forward, {variable: function for function, variable in forward.items()}
+
+
 def reduce_trig(expr, angles):
     """Normal form of a polynomial in sin and cos of independent ``angles``, modulo sin^2 + cos^2 = 1.
 
@@ -50,11 +60,7 @@ def reduce_trig(expr, angles):
     ValueError: reduce_trig needs a polynomial in sin and cos of [a]; got tan(a)
     """
     angles = list(angles)
-    pairs = [(sp.Dummy(f"s_{angle}"), sp.Dummy(f"c_{angle}")) for angle in angles]
-    forward = {}
-    for angle, (s, c) in zip(angles, pairs, strict=False):
-        forward[sp.sin(angle)], forward[sp.cos(angle)] = s, c
-    back = {variable: function for function, variable in forward.items()}
+    pairs, forward, back = _trig_variables(angles)
     generators = [g for pair in pairs for g in pair]
     identities = [s**2 + c**2 - 1 for s, c in pairs]
 
@@ -87,11 +93,7 @@ def cancel_trig(expr, angles):
     (1 - cos(a)**2)/x
     """
     angles = list(angles)
-    pairs = [(sp.Dummy(f"s_{angle}"), sp.Dummy(f"c_{angle}")) for angle in angles]
-    forward = {}
-    for angle, (s, c) in zip(angles, pairs, strict=True):
-        forward[sp.sin(angle)], forward[sp.cos(angle)] = s, c
-    back = {variable: function for function, variable in forward.items()}
+    pairs, forward, back = _trig_variables(angles)
     trig_variables = [g for pair in pairs for g in pair]
 
     def cancel_one(entry):
@@ -125,10 +127,7 @@ def inverse_trig(matrix, angles):
     [-sin(a), cos(a)]])
     """
     angles = list(angles)
-    forward = {}
-    for angle in angles:
-        forward[sp.sin(angle)], forward[sp.cos(angle)] = sp.Dummy(f"s_{angle}"), sp.Dummy(f"c_{angle}")
-    back = {variable: function for function, variable in forward.items()}
+    _, forward, back = _trig_variables(angles)
     matrix = sp.Matrix(matrix).applyfunc(
         lambda e: sp.sympify(e).xreplace({f: sp.expand_trig(f) for f in sp.sympify(e).atoms(sp.sin, sp.cos)}))
     inverse = DomainMatrix.from_Matrix(matrix.xreplace(forward)).to_field().inv().to_Matrix()
