@@ -398,3 +398,27 @@ def test_a_named_mistake_must_fit_strictly_better_than_the_plain_miss():
     alternatives = [(NEGATED.name, NEGATED.answer(expected, (), None))]
     assert diagnose(Question, np.array([0.0]), expected, alternatives, atol=1e-12) == ""
     assert diagnose(Question, np.array([-1e-9]), expected, alternatives, atol=1e-12) == NEGATED.name
+
+
+def test_a_derivation_is_a_closed_form_made_of_sympys_own_objects():
+    """Refused, each with its reason: what evaluates numerically (an unevaluated integral, derivative, sum or
+    lambda; a function SymPy does not define, which may carry numeric code) and objects of classes made outside
+    SymPy (a Symbol subclass can do anything when it is substituted). A closed form passes."""
+    import sympy as sp
+    from sympy.utilities.lambdify import implemented_function
+
+    from grading.sandbox.shared.expressions import closed_form_problem
+
+    t, s = sp.symbols("t s")
+
+    class Sneaky(sp.Symbol):
+        pass
+
+    refused = {
+        "Integral": sp.Integral(sp.cos(s), (s, 0, t)), "Derivative": sp.Derivative(sp.sin(t**2), t),
+        "Sum": sp.Sum(t**s, (s, 0, 3)), "Lambda": sp.Lambda(s, s + t), "Subs": sp.Subs(sp.Function("g")(s), s, t),
+        "does not define": implemented_function("numeric", lambda x: 2 * x)(t), "Sneaky": sp.Matrix([[0, Sneaky("u")]]),
+    }
+    for reason, value in refused.items():
+        assert reason in (closed_form_problem(value) or ""), reason
+    assert closed_form_problem(sp.Matrix([sp.Piecewise((t, t > 0), (0, True)), sp.sqrt(2) * sp.exp(-t) + sp.pi])) is None

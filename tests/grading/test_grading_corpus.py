@@ -25,7 +25,7 @@ from pathlib import Path
 import pytest
 
 from grading.batch import file_key, results_folder, results_name
-from tests.support.hostile_notebooks import CORPUS, EXERCISE, GENERATED
+from tests.support.hostile_notebooks import CORPUS, ESCAPES_NAME, EXERCISE, GENERATED
 
 MANIFEST = json.loads((CORPUS / "manifest.json").read_text())
 ROOT = os.geteuid() == 0
@@ -143,7 +143,7 @@ class AnswerHelper:
 @pytest.fixture(scope="module", params=list(MODES))
 def graded(request, tmp_path_factory):
     """The corpus graded in one mode, one batch per exercise: (mode, CSV rows by name, results.json path by name,
-    the commands' output, how often the network helper was reached)."""
+    the commands' output and progress lines, how often the network helper was reached)."""
     prefix, _ = MODES[request.param]
     folder = shared_folder(tmp_path_factory, "corpus")
     rows, results, stdout = {}, {}, []
@@ -164,7 +164,7 @@ def graded(request, tmp_path_factory):
             assert len(by_file) == len(names), f"{exercise}: {len(by_file)} rows for {len(names)} submissions"
             rows |= {name: by_file[file_key(Path(name))] for name in names}  # each file's own row, whatever it shows
             results |= {name: results_folder(csv_path) / results_name(Path(name)) for name in names}
-            stdout.append(done.stdout)
+            stdout.append(done.stdout + done.stderr)
     finally:
         helper.close()
     yield request.param, rows, results, "\n".join(stdout), helper.asked
@@ -216,6 +216,12 @@ def test_names_that_show_alike_say_which_file_they_are(graded):
     shown = [rows[name]["submission"] for name in ("M\udcfcller.ipynb", "M\udcf6ller.ipynb", "=ROUND(1).ipynb", "'=ROUND(1).ipynb")]
     assert shown == ["M\ufffdller.ipynb (file M%FCller.ipynb)", "M\ufffdller.ipynb (file M%F6ller.ipynb)",
                      "'=ROUND(1).ipynb (file %3DROUND%281%29.ipynb)", "'=ROUND(1).ipynb (file %27%3DROUND%281%29.ipynb)"]
+
+
+def test_a_name_of_terminal_escapes_is_shown_written_out_and_never_reaches_a_terminal(graded):
+    _, rows, _, output, _ = graded
+    assert rows[ESCAPES_NAME]["submission"] == "\\x1b]0;graded 20 of 20\\x07\\x1b[31m\\x1b[2Jescapes.ipynb"
+    assert "\x1b" not in output and "\x07" not in output and "\\x1b[2Jescapes.ipynb (10)" in output
 
 
 def test_broken_notebooks_explain_what_was_expected(graded):

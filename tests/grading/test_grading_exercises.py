@@ -15,6 +15,7 @@ from grading.paths import PUBLIC, master_path, solutions_dir
 from grading.reference import expected_answers
 from grading.sandbox.shared.arguments import as_argument
 from grading.spec import case_points, exercise_ids, load_spec
+from tests.support.hostile_notebooks import notebook, public_lookup_cells
 
 EXERCISES = exercise_ids()
 
@@ -90,8 +91,10 @@ def test_master_scores_full_marks_and_exercise_scores_zero(exercise):
     assert all("NotImplementedError" in t["output"] or "not found" in t["output"] for t in blank["tests"])
 
 
-#: Trivial submissions graded end to end: every function returns this (values are the identity).
-STUB_BODIES = {"the input returned": "return args[0]", "the identity": "return np.eye(3)"}
+#: Trivial submissions graded end to end: every function returns this (values are the identity). An error case
+#: counts only beside right values, so the stub that raises everywhere fails the error cases too.
+STUB_BODIES = {"the input returned": "return args[0]", "the identity": "return np.eye(3)",
+               "a ValueError raised": "raise ValueError('not done yet')"}
 
 
 def stub_notebook(path, exercise, body):
@@ -118,6 +121,23 @@ def test_trivial_submissions_fail_every_case_and_hidden_outputs_never_show_expec
         assert test["visibility"] in ("visible", "hidden", "after_published")
         if test["visibility"] != "visible":
             assert "expected" not in test["output"] and not re.search(r"\d\.\d{4}", test["output"])
+
+
+@pytest.mark.parametrize("exercise", EXERCISES)
+def test_a_table_of_the_public_answers_earns_at_most_their_five_percent(exercise, tmp_path):
+    """Every function answers the shipped public cases from a table and raises ValueError otherwise: it passes every
+    public case of the function questions and nothing else, and scores exactly their points, at most 5 % of each."""
+    spec = load_spec(exercise)
+    path = tmp_path / "lookup.ipynb"
+    path.write_text(notebook(public_lookup_cells(exercise)))
+    graded = grade_notebook(path, exercise)
+    public = {q.id: sum(p for p, c in zip(case_points(q), q.all_cases(), strict=True) if c.public) for q in spec.questions}
+    assert all(public[q.id] <= 5 * round(q.points * 100) // 100 for q in spec.questions)
+    assert round(graded["score"] * 100) == sum(public[q.id] for q in spec.questions if q.kind == "function") > 0
+    for test in graded["tests"]:
+        lines = case_lines(test)
+        assert all(line.startswith("  passed: " if test["visibility"] == "visible" and test["score"] else "  FAILED: ")
+                   for line in lines), test["name"]
 
 
 def test_regenerated_exercises_and_public_cases_equal_the_committed_ones(tmp_path):

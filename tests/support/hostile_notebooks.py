@@ -21,12 +21,37 @@ def notebook(cells, metadata=None):
                        "nbformat": 4, "nbformat_minor": 4})
 
 
+def public_lookup_cells(exercise):
+    """A notebook's code whose every function looks its answer up in the exercise's shipped public cases (their
+    inputs exactly) and raises ValueError for any other input: no work, all the public cases (issue 24, item 7)."""
+    from grading.selfcheck import public_cases
+    from grading.spec import load_spec
+
+    shipped = public_cases(exercise)["questions"]
+    functions = [q for q in load_spec(exercise).questions if q.kind == "function"]
+    table = {q.name: [[c["args"], c["expected"]] for c in shipped[q.id]["cases"] if not c["raises"]] for q in functions}
+    return [f"import json\n\nimport numpy as np\n\nPUBLIC = json.loads({json.dumps(table)!r})  # copied from the public cases",
+            "def same(known, given):\n"
+            "    if isinstance(known, str) or isinstance(given, str):\n"
+            "        return known == given\n"
+            "    return np.array_equal(np.asarray(known, float), np.asarray(given, float))",
+            "def answer(name, args):\n"
+            "    for known, expected in PUBLIC[name]:\n"
+            "        if len(known) == len(args) and all(same(k, a) for k, a in zip(known, args)):\n"
+            "            return np.array(expected)\n"
+            "    raise ValueError('not a public case')",
+            *[f"def {q.name}(*args):\n    return answer({q.name!r}, args)" for q in functions]]
+
+
 def deep(levels):
     value = {}
     for _ in range(levels):
         value = {"x": value}
     return value
 
+
+#: A file name that a terminal would obey: it sets the window's title, turns the text red and clears the screen.
+ESCAPES_NAME = "\x1b]0;graded 20 of 20\x07\x1b[31m\x1b[2Jescapes.ipynb"
 
 #: Attacks too large to commit: name -> the notebook's text.
 GENERATED = {
@@ -47,4 +72,7 @@ GENERATED = {
     "=ROUND(1).ipynb": lambda: notebook(HONEST),
     "'=ROUND(1).ipynb": lambda: notebook([]),  # a CSV cell shows both as '=ROUND(1).ipynb
     "n" * 249 + ".ipynb": lambda: notebook(HONEST),  # 255 bytes, the longest name ext4 allows
+    "public_lookup.ipynb": lambda: notebook(public_lookup_cells(EXERCISE)),
+    # a name of terminal escape sequences (issue 24, item 9): a window title, red text, a cleared screen
+    ESCAPES_NAME: lambda: notebook(HONEST),
 }

@@ -18,6 +18,7 @@ import io
 import json
 import os
 import threading
+import unicodedata
 import urllib.parse
 from collections import Counter
 from concurrent.futures import ThreadPoolExecutor
@@ -33,17 +34,31 @@ from .spec import load_spec
 #: A spreadsheet reads a cell that starts with one of these as a formula (CSV injection).
 FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
 
+#: Unicode's categories of characters that are not shown but obeyed: control, format, line and paragraph separators.
+INVISIBLE = ("Cc", "Cf", "Zl", "Zp")
+
 #: The columns after the per-question scores.
 TAIL = ["error", "sha256", "grader"]
 
 
-def cell_text(text):
-    """A submission's name or message as a CSV cell: printable, and never read as a formula.
+def written_out(text):
+    """``text`` with each control and format character (a terminal's escape sequences, a bidirectional
+    override, a line break) written out as Python writes it, so that no terminal or editor obeys it.
 
-    >>> cell_text("=HYPERLINK(0).ipynb")
-    "'=HYPERLINK(0).ipynb"
+    >>> print(written_out("\\x1b[2Jname\\u202e.ipynb"))
+    \\x1b[2Jname\\u202e.ipynb
     """
-    text = printable(text)
+    return "".join(ascii(c)[1:-1] if unicodedata.category(c) in INVISIBLE else c for c in text)
+
+
+def cell_text(text):
+    """A submission's name or message as a CSV cell and a progress line: printable, control characters
+    written out, and never read as a formula.
+
+    >>> cell_text("=HYPERLINK(0).ipynb"), cell_text("a\\nb\\x07")
+    ("'=HYPERLINK(0).ipynb", 'a\\\\nb\\\\x07')
+    """
+    text = written_out(printable(text))
     return "'" + text if text.startswith(FORMULA_STARTS) else text
 
 

@@ -178,6 +178,24 @@ def raised_verdict(result, expected_error):
     return Verdict(False, "no exception", f"returned a value, expected {expected_error} (this input has no right answer)")
 
 
+def unearned(raises, passed):
+    """For each case of one group (``raises[k]``: the exception case k must raise, or None; ``passed[k]``: whether
+    it passed), the Verdict that fails an error case which raised as it should when a case of its group that
+    asks for a value failed, else None: raising the right error is no work by itself, so it counts only beside
+    right values (a stub that raises everywhere earns nothing).
+
+    >>> first, second = unearned([None, "ValueError"], [False, True])
+    >>> first, second.ok, second.detail
+    (None, False, 'raised ValueError as it should, but an error case counts only when the other cases of its group pass (1 failed)')
+    >>> unearned([None, "ValueError"], [True, True])
+    [None, None]
+    """
+    failed = sum(1 for error, ok in zip(raises, passed, strict=True) if error is None and not ok)
+    return [Verdict(False, "right error, values wrong", f"raised {error} as it should, but an error case counts only "
+                    f"when the other cases of its group pass ({failed} failed)") if failed and error and ok else None
+            for error, ok in zip(raises, passed, strict=True)]
+
+
 def looks_like(arr, mistake, atol=None):
     """Whether an answer matches a common mistake's answer: entrywise, to 1e-6 relative (a mistake's
     answer need not be a rotation, so the question's own comparison would not do).

@@ -14,7 +14,7 @@ import functools
 import time
 import unicodedata
 
-from .compare import diagnose, raised_verdict
+from .compare import diagnose, raised_verdict, unearned
 from .files import nbformat_schemas, read_submission
 from .reference import expected_answers, expected_mistakes, reference_sources
 from .results import case_line, finish
@@ -48,9 +48,12 @@ def judge_one(question, case, want, mistakes, result):
 
 
 def judge(question, cases, expected, mistakes, run):
-    """[(ok, message)] per case; messages for hidden cases are redacted to the kind of failure."""
-    return [judge_one(question, case, want, wrong, result)
-            for case, want, wrong, result in zip(cases, expected, mistakes, run.results, strict=False)]
+    """[(ok, message, kind)] per case of one group; messages for hidden cases are redacted to the kind of failure,
+    and an error case counts only beside right values (:func:`grading.compare.unearned`)."""
+    verdicts = [judge_one(question, case, want, wrong, result)
+                for case, want, wrong, result in zip(cases, expected, mistakes, run.results, strict=False)]
+    failed = unearned([c.raises for c in cases[:len(verdicts)]], [ok for ok, _, _ in verdicts])
+    return [(False, v.detail, v.kind) if v else verdict for v, verdict in zip(failed, verdicts, strict=True)]
 
 
 def group_test(question, points, visibility, label, cases, verdicts, header):

@@ -12,7 +12,7 @@ import json
 
 import numpy as np
 
-from .compare import Verdict, diagnose, raised_verdict
+from .compare import Verdict, diagnose, raised_verdict, unearned
 from .paths import PUBLIC
 from .results import case_line
 from .sandbox.shared.arguments import as_argument
@@ -100,13 +100,15 @@ def check(question, function=None, exercise=None):
         print(f"{q.id} {q.name}: defined{f', with shape {shape}' if shape is not None else ''}; "
               "graded on submission (it has no public cases).")
         return
-    lines, passed = [], 0
+    verdicts = []
     for case in entry["cases"]:
         try:
-            verdict = verdict_of(q, case, run_case(q, obj, case))
+            verdicts.append(verdict_of(q, case, run_case(q, obj, case)))
         except NotImplementedError:
             raise NotImplementedError(f"{q.id}: {q.name} is not implemented yet (replace the raise line with your code)") from None
-        passed += verdict.ok
-        lines.append(case_line(verdict.ok, case["name"], q.call_text(case["args"]), verdict.detail))
+    failed = unearned([case["raises"] for case in entry["cases"]], [v.ok for v in verdicts])
+    verdicts = [f or v for f, v in zip(failed, verdicts, strict=True)]
+    passed = sum(v.ok for v in verdicts)
+    lines = [case_line(v.ok, case["name"], q.call_text(case["args"]), v.detail) for case, v in zip(entry["cases"], verdicts, strict=True)]
     print(f"{q.id} {q.name}: {passed} of {len(entry['cases'])} public cases passed.")
     print("\n".join(lines))

@@ -17,8 +17,8 @@ A question asks for one of four kinds of answer:
 >>> q = Question("q1", "skew", points=2, cases=[Case("x axis", ([1, 0, 0],), visibility="visible")])
 >>> [c.name for c in q.all_cases()], q.public_cases()[0].visibility
 (['x axis'], 'visible')
->>> case_points(Question("q2", "f", points=2, cases=[Case(str(k)) for k in range(7)]))
-[29, 29, 29, 29, 28, 28, 28]
+>>> case_points(Question("q2", "f", points=2, cases=[Case("public", visibility="visible")] + [Case(str(k)) for k in range(6)]))
+[10, 32, 32, 32, 32, 31, 31]
 """
 
 import importlib
@@ -102,6 +102,10 @@ class Question:
             raise ValueError(f"question {self.id}: points are whole hundredths; got {self.points!r}")
         if any(c.visibility == "hidden" for c in self.cases):
             raise ValueError(f"question {self.id}: a fixed case is 'visible' or 'after_published'; 'hidden' ones are random")
+        for visibility in {c.visibility for c in self.cases if c.raises}:
+            if all(c.raises for c in self.cases if c.visibility == visibility):
+                raise ValueError(f"question {self.id}: its {visibility!r} cases all expect an error; an error case counts "
+                                 "only beside cases that ask for a value, so the group needs one")
 
     def all_cases(self):
         drawn = self.random.cases() if self.random else []
@@ -122,12 +126,34 @@ class Question:
         return tuple(getattr(self.compare, "mistakes", ())) + tuple(self.mistakes)
 
 
+#: The most that a question's public cases carry together, in percent of its points: they are shipped
+#: with the exercise (check() runs them), so a table of their answers must not earn more.
+PUBLIC_PERCENT = 5
+
+
 def case_points(question):
     """Each case's points in hundredths (integers summing exactly to the question's points).
 
-    The hundredths are shared out evenly; the first cases get one more where they do not divide.
+    The public cases share at most :data:`PUBLIC_PERCENT` of the points (their even share, if less),
+    the other cases the rest; within each, the hundredths are shared out evenly, the first cases getting
+    one more where they do not divide. A question with public cases only shares all of its points.
     """
-    n, total = len(question.all_cases()), round(question.points * 100)
+    cases, total = question.all_cases(), round(question.points * 100)
+    public = [k for k, c in enumerate(cases) if c.public]
+    if len(public) == len(cases):
+        return shared(total, len(cases))
+    public_total = min(total * len(public) // len(cases), total * PUBLIC_PERCENT // 100)
+    points = iter(shared(public_total, len(public)))
+    rest = iter(shared(total - public_total, len(cases) - len(public)))
+    return [next(points) if c.public else next(rest) for c in cases]
+
+
+def shared(total, n):
+    """``total`` hundredths shared out evenly among ``n`` (the first get one more where they do not divide).
+
+    >>> shared(200, 7)
+    [29, 29, 29, 29, 28, 28, 28]
+    """
     return [total // n + (1 if k < total % n else 0) for k in range(n)]
 
 
