@@ -124,7 +124,7 @@ def section():
         "| what | measured | target |", "| --- | --- | --- |",
         f"| one submission ({EXERCISE}), `python -m grading grade`, wall | {one:.2f} s | < 2 s |",
         f"| {BATCH} submissions ({mix}) in one `batch --jobs 2`, wall | {wall:.1f} s ({wall / 60:.1f} min) |"
-        " within what instructors.md states |",
+        " at most 35 min, as instructors.md states |",
         f"| rows with their known score | {BATCH - len(wrong)} of {BATCH} | all |",
         f"| throughput of that batch | {BATCH / wall:.1f} submissions/s | |",
         f"| the grader's peak memory (maximum resident set of this process) | {peak / 1024:.0f} MiB"
