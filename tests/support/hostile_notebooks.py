@@ -23,7 +23,8 @@ def notebook(cells, metadata=None):
 
 def public_lookup_cells(exercise):
     """A notebook's code whose every function looks its answer up in the exercise's shipped public cases (their
-    inputs exactly) and raises ValueError for any other input: no work, all the public cases (issue 24, item 7)."""
+    inputs to within 1e-11, as another machine's arithmetic computes them, and no hidden input is that near one)
+    and raises ValueError for any other input: no work, all the public cases (issue 24, item 7)."""
     from grading.selfcheck import public_cases
     from grading.spec import load_spec
 
@@ -34,7 +35,8 @@ def public_lookup_cells(exercise):
             "def same(known, given):\n"
             "    if isinstance(known, str) or isinstance(given, str):\n"
             "        return known == given\n"
-            "    return np.array_equal(np.asarray(known, float), np.asarray(given, float))",
+            "    known, given = np.asarray(known, float), np.asarray(given, float)\n"
+            "    return known.shape == given.shape and np.allclose(known, given, rtol=1e-11, atol=1e-11)",
             "def answer(name, args):\n"
             "    for known, expected in PUBLIC[name]:\n"
             "        if len(known) == len(args) and all(same(k, a) for k, a in zip(known, args)):\n"
